@@ -36,6 +36,11 @@ Track_HDR := $(Track_DIR)/config.h $(Track_DIR)/track_irreg.h
 
 FMUS := RailVehicle Bridge Track
 
+# generated headers beyond model_vars.h, per FMU ($(1) = output dir): the vehicle's step kernel
+RailVehicle_GEN = $(1)/gen/RailVehicle/nm_kernel.h
+Bridge_GEN =
+Track_GEN =
+
 .PHONY: all deps fmus run test bench clean
 all: fmus
 
@@ -51,16 +56,27 @@ $(2)/gen/$(1)/model_vars.h: $$($(1)_MD) fmu_src/tools/gen_vr.py | $(DEPS_STAMP)
 	@mkdir -p $$(@D)
 	$(PYTHON) fmu_src/tools/gen_vr.py $$($(1)_MD) $$@ $(1)
 
-$(2)/$(1)/$(1).so: $$($(1)_SRC) $$($(1)_HDR) $(COMMON_SRC) $(COMMON_HDR) $(2)/gen/$(1)/model_vars.h
+$(2)/$(1)/$(1).so: $$($(1)_SRC) $$($(1)_HDR) $(COMMON_SRC) $(COMMON_HDR) $(2)/gen/$(1)/model_vars.h $$(call $(1)_GEN,$(2))
 	@mkdir -p $$(@D)
 	$$(CC) $$(CFLAGS_FMU) $(3) -I$(2)/gen/$(1) -I$$($(1)_DIR) -Ifmu_src/common -I$$(FMI_HEADERS) \
 	    -shared -o $$@ $(COMMON_SRC) $$($(1)_SRC) -lm
 
 $(2)/$(1).fmu: $(2)/$(1)/$(1).so $$($(1)_MD) fmu_src/tools/pack_fmu.py
 	$(PYTHON) fmu_src/tools/pack_fmu.py $$@ $(1) $$($(1)_MD) $(2)/$(1)/$(1).so \
-	    $(COMMON_SRC) $(COMMON_HDR) $$($(1)_SRC) $$($(1)_HDR) $(2)/gen/$(1)/model_vars.h
+	    $(COMMON_SRC) $(COMMON_HDR) $$($(1)_SRC) $$($(1)_HDR) $(2)/gen/$(1)/model_vars.h $$(call $(1)_GEN,$(2))
+endef
+# the vehicle's step kernel (fmu_src/tools/gen_kernel.c): newmark.c's sparse products unrolled for
+# the sparsity pattern of the vehicle's matrices; the tool itself builds newmark.c without it
+define KERNEL_template
+$(1)/gen/RailVehicle/nm_kernel.h: fmu_src/tools/gen_kernel.c $(RailVehicle_DIR)/rv_physics.c $(RailVehicle_DIR)/newmark.c \
+    $(RailVehicle_DIR)/rv_physics.h $(RailVehicle_DIR)/newmark.h $(1)/gen/RailVehicle/model_vars.h
+	@mkdir -p $$(@D)
+	$$(CC) $(CWARN) -O1 -DNM_NO_KERNEL -I$(1)/gen/RailVehicle -I$(RailVehicle_DIR) -Ifmu_src/common \
+	    -o $$(@D)/gen_kernel $$< $(RailVehicle_DIR)/rv_physics.c $(RailVehicle_DIR)/newmark.c -lm
+	$$(@D)/gen_kernel > $$@.tmp && mv $$@.tmp $$@
 endef
 $(foreach f,$(FMUS),$(eval $(call FMU_template,$(f),$(BUILD),)))
+$(eval $(call KERNEL_template,$(BUILD)))
 
 fmus: $(DEPS_STAMP) $(foreach f,$(FMUS),$(BUILD)/$(f).fmu)
 
@@ -77,10 +93,16 @@ test: fmus driver
 # the stepper alone, without FMI or Python: same sources and flags as the FMU (tools/bench.py runs it)
 BENCH_SRC := fmu_src/bench/bench_stepper.c fmu_src/bench/nm_dense.c $(RailVehicle_DIR)/rv_physics.c $(RailVehicle_DIR)/newmark.c
 BENCH_HDR := fmu_src/bench/nm_dense.h $(RailVehicle_DIR)/rv_physics.h $(RailVehicle_DIR)/newmark.h
-$(BUILD)/bench/bench_stepper: $(BENCH_SRC) $(BENCH_HDR) $(BUILD)/gen/RailVehicle/model_vars.h
+# plus, as an in-process baseline, newmark.c built without the generated kernel, its functions renamed
+NML_RENAME := $(foreach f,init set_step start step valid,-Dnm_$(f)=nml_$(f))
+$(BUILD)/bench/newmark_loops.o: $(RailVehicle_DIR)/newmark.c $(RailVehicle_DIR)/newmark.h
+	@mkdir -p $(@D)
+	$(CC) $(CWARN) $(OPT) -DNM_NO_KERNEL $(NML_RENAME) -I$(RailVehicle_DIR) -c -o $@ $<
+$(BUILD)/bench/bench_stepper: $(BENCH_SRC) $(BENCH_HDR) $(BUILD)/gen/RailVehicle/model_vars.h $(call RailVehicle_GEN,$(BUILD)) \
+    $(BUILD)/bench/newmark_loops.o
 	@mkdir -p $(@D)
 	$(CC) $(CWARN) $(OPT) -I$(BUILD)/gen/RailVehicle -I$(RailVehicle_DIR) -Ifmu_src/common -Ifmu_src/bench \
-	    -o $@ $(BENCH_SRC) -lm
+	    -o $@ $(BENCH_SRC) $(BUILD)/bench/newmark_loops.o -lm
 
 bench: fmus $(BUILD)/bench/bench_stepper
 	$(PYTHON) tools/bench.py --stepper $(BUILD)/bench/bench_stepper --json $(BUILD)/bench.json
@@ -103,6 +125,7 @@ driver: $(BUILD)/tests/fmi_driver
 SAN        := $(BUILD)/san
 SAN_CFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1
 $(foreach f,$(FMUS),$(eval $(call FMU_template,$(f),$(SAN),$$(SAN_CFLAGS))))
+$(eval $(call KERNEL_template,$(SAN)))
 $(SAN)/tests/fmi_driver: $(DRIVER_SRC) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CWARN) $(SAN_CFLAGS) -I$(FMI_HEADERS) -o $@ $< $(DRIVER_LIBS)
@@ -129,7 +152,8 @@ $(FUZZ_STAMP):
 	@rm -f $(BUILD)/.fuzz-probe
 	@touch $@
 define FUZZ_template
-$(BUILD)/fuzz/$(1)/fuzz_fmi: tests/c/fuzz_fmi.c $$($(1)_SRC) $$($(1)_HDR) $(COMMON_SRC) $(COMMON_HDR) $(BUILD)/gen/$(1)/model_vars.h | $(FUZZ_STAMP)
+$(BUILD)/fuzz/$(1)/fuzz_fmi: tests/c/fuzz_fmi.c $$($(1)_SRC) $$($(1)_HDR) $(COMMON_SRC) $(COMMON_HDR) $(BUILD)/gen/$(1)/model_vars.h \
+    $$(call $(1)_GEN,$(BUILD)) | $(FUZZ_STAMP)
 	@mkdir -p $$(@D)
 	$$(FUZZ_CC) $$(CWARN) $$(FUZZ_CFLAGS) -I$(BUILD)/gen/$(1) -I$$($(1)_DIR) -Ifmu_src/common -I$$(FMI_HEADERS) \
 	    -o $$@ tests/c/fuzz_fmi.c $(COMMON_SRC) $$($(1)_SRC) -lm

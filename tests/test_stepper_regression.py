@@ -71,3 +71,61 @@ def test_flange_impacts_match_reference():
 
     _, X_mu = fmu_run(250.0, 1.0, start_values={**sv, "mu": rm.PAPER["mu"] * (1 + 1e-6)})
     assert np.abs(X_mu - Qr).max() > 10 * TOL
+
+
+# ---- the generated step kernel (fmu_src/tools/gen_kernel.c, nm_kernel.h) ----
+
+def fmu_without_kernel(tmp_path):
+    """The vehicle FMU with its binary rebuilt from its own sources/ with -DNM_NO_KERNEL, i.e.
+    newmark.c's index loops only, otherwise the Makefile's flags."""
+    import os
+    import shutil
+    import subprocess
+    import zipfile
+    import fmpy
+    from railfmu.fmu import fmu_path
+    src, out = fmu_path("RailVehicle"), tmp_path / "RailVehicle_loops.fmu"
+    tree = tmp_path / "tree"
+    with zipfile.ZipFile(src) as z:
+        z.extractall(tree)
+    sources = sorted(str(p) for p in (tree / "sources").glob("*.c"))
+    cc = shutil.which("cc") or shutil.which("gcc")
+    headers = os.path.join(os.path.dirname(fmpy.__file__), "c-code")
+    so = tree / "binaries" / "linux64" / "RailVehicle.so"
+    subprocess.run([cc, "-std=c99", "-O3", "-fPIC", "-fvisibility=hidden", "-shared", "-DNM_NO_KERNEL",
+                    f"-I{tree / 'sources'}", f"-I{headers}", "-o", str(so), *sources, "-lm"],
+                   check=True, capture_output=True)
+    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
+        for f in sorted(tree.rglob("*")):
+            if f.is_file():
+                z.write(f, f.relative_to(tree).as_posix())
+    return out
+
+
+def stepper_message(fmu, values: dict | None = None) -> str:
+    """What the vehicle FMU logs about its stepper at initialisation (category logAll)."""
+    from fmi2_ctypes import FMU
+    with FMU(fmu).instantiate(logging_on=True) as s:
+        assert s.debug_logging(True, ["logAll"]) == 0 and s.init(values) == 0
+        return next(m for m in s.messages("logAll") if m.startswith("stepper:"))
+
+
+@pytest.mark.parametrize("params", [{}, {"c_1phi": 0.0, "k_2phi": 0.0}], ids=["paper", "fewer-nonzeros"])
+def test_generated_kernel_is_bit_identical_to_the_loops(tmp_path, params):
+    """The straight-line kernel does newmark.c's sparse products in the same order, so the FMU with
+    it and the same FMU rebuilt without it (-DNM_NO_KERNEL) give bit-identical trajectories through
+    flange impacts and multi-iteration steps. With two parameters zero, C and K have fewer
+    non-zeros than the kernel's pattern: the kernel still runs (explicit zeros), and must still agree
+    with the loops on the smaller pattern."""
+    from railfmu.fmu import fmu_path
+    loops = fmu_without_kernel(tmp_path)
+    assert "generated" in stepper_message(fmu_path("RailVehicle"), params)
+    assert "generic" in stepper_message(loops, params)
+    sv = {"q_start[1]": 0.02, "q_start[3]": 0.02, **params}
+    outs = Q + FLANGE + ["meanIterations"]
+    runs = [simulate(speed_kmh=250.0, duration=1.0, output_interval=DT, outputs=outs, start_values=sv,
+                     progress=False, fmu=f) for f in (fmu_path("RailVehicle"), loops)]
+    assert sum(int((runs[0][n] > 0).sum()) for n in FLANGE) > 10     # impacts happened
+    assert runs[0]["meanIterations"][-1] > 1.0
+    for n in outs:
+        assert np.array_equal(runs[0][n], runs[1][n]), n

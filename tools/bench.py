@@ -5,8 +5,9 @@ machine's speed and load cancel as far as they can. Benchmarks, not tests: nothi
 
 1. The stepper alone (C driver build/bench/bench_stepper: physics + Newmark, no FMI, no Python)
    at 200 km/h (no contact) and 250 km/h (flange impacts), 60 s from the paper's initial state:
-   ns per internal step, real-time factor, mean force iterations; the dense stepper it replaced,
-   in the same process, as the in-process baseline.
+   ns per internal step, real-time factor, mean force iterations; in the same process, two
+   baselines: newmark.c without its generated kernel (the generic index loops) and the dense
+   stepper both replaced.
 2. End to end from Python at 10 ms and 1 ms output intervals, 60 s at 250 km/h, every default
    output: fmpy's simulate_fmu (its recorder: what a user of fmpy alone gets), railfmu.simulate
    (fmpy's FMU2Slave, outputs read into blocks) and railfmu.stream.simulate_to_csv (to disk),

@@ -1,6 +1,8 @@
 /* The stepper alone (physics + Newmark, no FMI, no Python): ns per internal step, real-time
- * factor and mean force iterations, for the optimised stepper (newmark.c) and, in the same
- * process, the dense stepper it replaced (nm_dense.c), so their ratio cancels machine noise.
+ * factor and mean force iterations, for the optimised stepper (newmark.c with its generated kernel,
+ * as in the FMU) and, in the same process, two baselines so that the ratios cancel machine noise:
+ * the same newmark.c built without the kernel (-DNM_NO_KERNEL, its functions renamed nml_*: the
+ * generic index loops) and the dense stepper both replaced (nm_dense.c).
  *
  * Parameters, h, epsilon, maxIterations and the initial state are the start values of
  * modelDescription.xml (the generated FMU_VARS table), i.e. the paper's settings.
@@ -27,6 +29,16 @@
 
 /* every rv_params field is listed in RV_PARAM_LIST (compile-time check) */
 typedef char rv_param_list_is_complete[sizeof(rv_params) == RV_NPARAMS * sizeof(double) ? 1 : -1];
+
+/* newmark.c compiled a second time without the generated kernel (Makefile: newmark_loops.o) */
+int nml_init(nm_stepper *s, int n, int nf, const double *Bdiag, const double *C, const double *K,
+             const int *dep, int ndep);
+int nml_set_step(nm_stepper *s, double h);
+int nml_start(nm_stepper *s, const double *q0, const double *qd0, const double *p, nm_force_fn force, void *ctx);
+int nml_step(nm_stepper *s, const double *p, nm_force_fn force, void *ctx, double eps, int maxit);
+
+enum { OPTIMISED, LOOPS, DENSE, NVARIANTS };
+static const char *const VARIANT[NVARIANTS] = {"optimised", "loops", "dense"};
 
 typedef struct {
     rv_model m;
@@ -55,9 +67,9 @@ typedef struct {
     double q_end[RV_NDOF];
 } run_result;
 
-/* One run of `steps` steps; `dense` selects the baseline stepper. Both steppers live in
- * caller-provided storage so that nothing is allocated here. */
-static int run_once(int dense, nm_stepper *s, nmd_stepper *sd, const bench_ctx *c, const double *q0,
+/* One run of `steps` steps of stepper `which`. The steppers live in caller-provided storage so
+ * that nothing is allocated here. */
+static int run_once(int which, nm_stepper *s, nmd_stepper *sd, const bench_ctx *c, const double *q0,
                     const double *qd0, double h, double eps, int maxit, long steps, run_result *out)
 {
     int dep[RV_NDOF];
@@ -65,24 +77,32 @@ static int run_once(int dense, nm_stepper *s, nmd_stepper *sd, const bench_ctx *
     void *ctx = (void *)c;
     long contact = 0;
     int rc;
-    if (dense)
+    if (which == DENSE)
         rc = nmd_init(sd, RV_NDOF, RV_NF, c->m.Bdiag, c->m.C, c->m.K, dep, ndep) || nmd_set_step(sd, h) ||
              nmd_start(sd, q0, qd0, force, ctx);
+    else if (which == LOOPS)
+        rc = nml_init(s, RV_NDOF, RV_NF, c->m.Bdiag, c->m.C, c->m.K, dep, ndep) || nml_set_step(s, h) ||
+             nml_start(s, q0, qd0, NULL, force, ctx);
     else
         rc = nm_init(s, RV_NDOF, RV_NF, c->m.Bdiag, c->m.C, c->m.K, dep, ndep) || nm_set_step(s, h) ||
              nm_start(s, q0, qd0, NULL, force, ctx);
     if (rc) return -1;
-    const double *q = dense ? sd->q : s->q;
+    if (which == OPTIMISED && !s->kernel) {
+        fprintf(stderr, "the generated kernel does not fit these matrices: not the FMU's fast path\n");
+        return -1;
+    }
+    const double *q = which == DENSE ? sd->q : s->q;
     const double t0 = now_s();
     for (long k = 0; k < steps; k++) {
-        rc = dense ? nmd_step(sd, force, ctx, eps, maxit) : nm_step(s, NULL, force, ctx, eps, maxit);
+        rc = which == DENSE ? nmd_step(sd, force, ctx, eps, maxit)
+             : which == LOOPS ? nml_step(s, NULL, force, ctx, eps, maxit) : nm_step(s, NULL, force, ctx, eps, maxit);
         if (rc < 0) return rc;
         /* cheap enough not to matter next to a step, and keeps the bench honest about contact */
         contact += fabs(q[0]) > c->p.d || fabs(q[2]) > c->p.d || fabs(q[4]) > c->p.d || fabs(q[6]) > c->p.d;
     }
     const double dt = now_s() - t0;
     if (dt < out->best_s) out->best_s = dt;
-    out->mean_it = dense ? sd->iterations_total / sd->steps : s->iterations_total / s->steps;
+    out->mean_it = which == DENSE ? sd->iterations_total / sd->steps : s->iterations_total / s->steps;
     out->contact_frac = (double)contact / (double)steps;
     memcpy(out->q_end, q, sizeof out->q_end);
     return 0;
@@ -155,31 +175,35 @@ int main(int argc, char **argv)
     for (int sp = 0; sp < nspeeds; sp++) {
         c.p.v = speeds[sp] / 3.6;
         rv_model_init(&c.m, &c.p);
-        run_result r[2];
+        run_result r[NVARIANTS];
+        const int nvar = only_opt ? 1 : NVARIANTS;
         memset(r, 0, sizeof r);
-        r[0].best_s = r[1].best_s = INFINITY;
-        for (int k = 0; k < repeat; k++) /* interleaved, so that both see the same machine load */
-            for (int which = 0; which < 2 - only_opt; which++) {
-                const int rc = run_once(which == 1, &s, &sd, &c, q0, qd0, h, eps, maxit, steps, &r[which]);
-                if (rc) { fprintf(stderr, "stepper failed (%d) at %g km/h\n", rc, speeds[sp]); return 1; }
+        for (int w = 0; w < NVARIANTS; w++) r[w].best_s = INFINITY;
+        for (int k = 0; k < repeat; k++) /* interleaved, so that all see the same machine load */
+            for (int which = 0; which < nvar; which++) {
+                const int rc = run_once(which, &s, &sd, &c, q0, qd0, h, eps, maxit, steps, &r[which]);
+                if (rc) { fprintf(stderr, "stepper %s failed (%d) at %g km/h\n", VARIANT[which], rc, speeds[sp]); return 1; }
             }
-        for (int which = 0; which < 2 - only_opt; which++)
-            printf("%8.0f  %-9s %10.1f %12.0f %10.3f %8.2f%%\n", speeds[sp], which ? "dense" : "optimised",
+        for (int which = 0; which < nvar; which++)
+            printf("%8.0f  %-9s %10.1f %12.0f %10.3f %8.2f%%\n", speeds[sp], VARIANT[which],
                    1e9 * r[which].best_s / (double)steps, duration / r[which].best_s, r[which].mean_it,
                    100.0 * r[which].contact_frac);
-        double dq = 0.0;
-        for (int i = 0; i < RV_NDOF; i++) dq = fmax(dq, fabs(r[0].q_end[i] - r[1].q_end[i]));
+        double dq[NVARIANTS] = {0};
+        for (int w = 1; w < nvar; w++)
+            for (int i = 0; i < RV_NDOF; i++) dq[w] = fmax(dq[w], fabs(r[0].q_end[i] - r[w].q_end[i]));
         if (!only_opt)
-            printf("%8s  optimised/dense speed-up %.2f; final states differ by %.3g (max abs, m or rad)\n", "",
-                   r[1].best_s / r[0].best_s, dq);
+            printf("%8s  speed-up over the loops %.2f (final states differ by %.3g), over dense %.2f (%.3g; m or rad)\n",
+                   "", r[LOOPS].best_s / r[0].best_s, dq[LOOPS], r[DENSE].best_s / r[0].best_s, dq[DENSE]);
         if (js) {
             fprintf(js, "    {\"speed_kmh\": %.17g, \"ns_per_step\": %.6g, \"realtime_factor\": %.6g, "
                         "\"mean_iterations\": %.6g, \"contact_fraction\": %.6g", speeds[sp],
                     1e9 * r[0].best_s / (double)steps, duration / r[0].best_s, r[0].mean_it, r[0].contact_frac);
             if (!only_opt)
-                fprintf(js, ", \"dense_ns_per_step\": %.6g, \"dense_mean_iterations\": %.6g, "
+                fprintf(js, ", \"loops_ns_per_step\": %.6g, \"speedup_vs_loops\": %.6g, \"max_abs_state_difference_loops\": %.6g"
+                            ", \"dense_ns_per_step\": %.6g, \"dense_mean_iterations\": %.6g, "
                             "\"speedup_vs_dense\": %.6g, \"max_abs_state_difference\": %.6g",
-                        1e9 * r[1].best_s / (double)steps, r[1].mean_it, r[1].best_s / r[0].best_s, dq);
+                        1e9 * r[LOOPS].best_s / (double)steps, r[LOOPS].best_s / r[0].best_s, dq[LOOPS],
+                        1e9 * r[DENSE].best_s / (double)steps, r[DENSE].mean_it, r[DENSE].best_s / r[0].best_s, dq[DENSE]);
             fprintf(js, "}%s\n", sp + 1 < nspeeds ? "," : "");
         }
     }

@@ -110,6 +110,8 @@ fmi2Status model_initialize(fmu_instance *in)
         fmu_log(in, fmi2Error, FMU_LOG_ERROR, "effective stiffness is not positive definite for h = %g", in->s.val[VR_h]);
         return fmi2Error;
     }
+    fmu_log(in, fmi2OK, FMU_LOG_ALL, "stepper: %s", d->s.kernel ? "the kernel generated for the matrices' sparsity pattern"
+            : "generic sparse loops (the matrices do not fit the generated kernel's pattern; same results, slower)");
     for (int i = 0; i < RV_NDOF; i++) {
         q0[i] = in->s.val[VR_q_start(i + 1)];
         qd0[i] = in->s.val[VR_qd_start(i + 1)];

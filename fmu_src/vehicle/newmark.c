@@ -5,6 +5,12 @@
 #include <math.h>
 #include <string.h>
 
+#ifndef NM_NO_KERNEL
+/* generated at build time (fmu_src/tools/gen_kernel.c): this file's sparse loops unrolled for the
+ * vehicle's sparsity pattern; used only when the matrices fit that pattern (s->kernel) */
+#include "nm_kernel.h"
+#endif
+
 /* Keep the non-zeros of row-major n x n `A` (the strictly lower part only if `lower`). */
 static void to_csr(nm_csr *S, const double *A, int n, int lower)
 {
@@ -17,6 +23,49 @@ static void to_csr(nm_csr *S, const double *A, int n, int lower)
     }
     S->row[n] = nnz;
 }
+
+#ifndef NM_NO_KERNEL
+/* 1 if every non-zero of row-major n x n A (strictly lower if part < 0, strictly upper if > 0)
+ * lies in the pattern row/col */
+static int fits(const double *A, int n, int part, const int *row, const int *col)
+{
+    for (int i = 0; i < n; i++)
+        for (int j = part > 0 ? i + 1 : 0; j < (part < 0 ? i : n); j++) {
+            int found = A[i * n + j] == 0.0;
+            for (int p = row[i]; p < row[i + 1] && !found; p++) found = col[p] == j;
+            if (!found) return 0;
+        }
+    return 1;
+}
+
+/* S <- A on exactly the pattern row/col (zeros included) */
+static void to_pattern(nm_csr *S, const double *A, int n, const int *row, const int *col)
+{
+    for (int i = 0; i <= n; i++) S->row[i] = row[i];
+    for (int i = 0; i < n; i++)
+        for (int p = row[i]; p < row[i + 1]; p++) {
+            S->col[p] = col[p];
+            S->val[p] = A[i * n + col[p]];
+        }
+}
+
+/* 1 if s's C, L, L^T and G rows have exactly the generated kernel's pattern */
+static int kernel_matches(const nm_stepper *s)
+{
+    if (s->n != NMK_N || s->nf != NMK_NF || s->ng != NMK_NG || s->nit != NMK_NIT) return 0;
+    for (int r = 0; r < NMK_NG; r++)
+        if (s->gi[r] != nmk_gi[r]) return 0;
+    const nm_csr *S[3] = {&s->Cs, &s->L, &s->Lt};
+    const int *row[3] = {nmk_C_row, nmk_L_row, nmk_Lt_row}, *col[3] = {nmk_C_col, nmk_L_col, nmk_Lt_col};
+    for (int m = 0; m < 3; m++) {
+        for (int i = 0; i <= NMK_N; i++)
+            if (S[m]->row[i] != row[m][i]) return 0;
+        for (int p = 0; p < row[m][NMK_N]; p++)
+            if (S[m]->col[p] != col[m][p]) return 0;
+    }
+    return 1;
+}
+#endif
 
 /* y <- (K*)^-1 y with K* = L L^T: forward substitution by rows of L, back substitution by rows
  * of L^T, both touching only the non-zeros. (nm_step fuses the forward pass with its
@@ -75,11 +124,13 @@ int nm_set_step(nm_stepper *s, double h)
             L[i * n + j] = x / d;
         }
     }
-    to_csr(&s->L, L, n, 1);
-    for (int i = 0; i < n; i++) s->Ldinv[i] = 1.0 / L[i * n + i];
+    double Lt[NM_MAX_N * NM_MAX_N] = {0};
     for (int i = 0; i < n; i++) /* L^T, strictly upper part, by rows */
-        for (int j = 0; j < n; j++) L[i * n + j] = j > i ? L[j * n + i] : 0.0;
-    to_csr(&s->Lt, L, n, 0);
+        for (int j = 0; j < n; j++) Lt[i * n + j] = j > i ? L[j * n + i] : 0.0;
+    to_csr(&s->Cs, s->C, n, 0);
+    to_csr(&s->L, L, n, 1);
+    to_csr(&s->Lt, Lt, n, 0);
+    for (int i = 0; i < n; i++) s->Ldinv[i] = 1.0 / L[i * n + i];
 
     /* G: the columns of (K*)^-1 that F drives (F lives in rows 0..nf-1 only) */
     for (int k = 0; k < nf; k++) {
@@ -108,6 +159,20 @@ int nm_set_step(nm_stepper *s, double h)
     s->nfix = 0;
     for (int d = 0; d < s->ndep; d++)
         if (!in_g[s->dep[d]]) s->fix[s->nfix++] = s->dep[d];
+    s->kernel = 0;
+#ifndef NM_NO_KERNEL
+    /* the generated kernel if the matrices fit its pattern (explicit zeros where they have fewer
+     * non-zeros), else the loops below on the plain patterns */
+    int match = n == NMK_N && nf == NMK_NF && s->ng == NMK_NG && s->nit == NMK_NIT;
+    for (int r = 0; match && r < NMK_NG; r++) match = s->gi[r] == nmk_gi[r];
+    if (match && fits(s->C, n, 0, nmk_C_row, nmk_C_col) && fits(L, n, -1, nmk_L_row, nmk_L_col) &&
+        fits(Lt, n, 1, nmk_Lt_row, nmk_Lt_col)) {
+        to_pattern(&s->Cs, s->C, n, nmk_C_row, nmk_C_col);
+        to_pattern(&s->L, L, n, nmk_L_row, nmk_L_col);
+        to_pattern(&s->Lt, Lt, n, nmk_Lt_row, nmk_Lt_col);
+        s->kernel = 1;
+    }
+#endif
     s->h = h;
     return 0;
 }
@@ -133,7 +198,14 @@ int nm_start(nm_stepper *s, const double *q0, const double *qd0, const double *p
     return 0;
 }
 
-int nm_step(nm_stepper *s, const double *p, nm_force_fn force, void *ctx, double eps, int maxit)
+/* nm_step's body; `kernel` is a constant in each of its two calls, so that each inlined copy
+ * compiles to one path only (the generated kernel's, or the loops'), kept small for the
+ * instruction cache */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline int step(nm_stepper *s, const double *p, nm_force_fn force, void *ctx, double eps, int maxit,
+                const int kernel)
 {
     const int n = s->n, nf = s->nf;
     const double h = s->h, a0 = 4.0 / (h * h), a1 = 2.0 / h, a2 = 4.0 / h;
@@ -152,16 +224,25 @@ int nm_step(nm_stepper *s, const double *p, nm_force_fn force, void *ctx, double
     }
     if (p)
         for (int i = 0; i < n; i++) base[i] += p[i];
-    for (int i = 0; i < n; i++) {
-        double x = base[i];
-        for (int p = C->row[i]; p < C->row[i + 1]; p++) x += C->val[p] * w[C->col[p]];
-        for (int p = L->row[i]; p < L->row[i + 1]; p++) x -= L->val[p] * base[L->col[p]];
-        base[i] = x * s->Ldinv[i];
-    }
-    for (int i = n - 1; i >= 0; i--) {
-        double x = base[i];
-        for (int p = Lt->row[i]; p < Lt->row[i + 1]; p++) x -= Lt->val[p] * base[Lt->col[p]];
-        base[i] = x * s->Ldinv[i];
+#ifndef NM_NO_KERNEL
+    if (kernel)
+        nmk_solve(s, w, base);
+    else
+#else
+    (void)kernel;
+#endif
+    {
+        for (int i = 0; i < n; i++) {
+            double x = base[i];
+            for (int p = C->row[i]; p < C->row[i + 1]; p++) x += C->val[p] * w[C->col[p]];
+            for (int p = L->row[i]; p < L->row[i + 1]; p++) x -= L->val[p] * base[L->col[p]];
+            base[i] = x * s->Ldinv[i];
+        }
+        for (int i = n - 1; i >= 0; i--) {
+            double x = base[i];
+            for (int p = Lt->row[i]; p < Lt->row[i + 1]; p++) x -= Lt->val[p] * base[Lt->col[p]];
+            base[i] = x * s->Ldinv[i];
+        }
     }
     for (int k = 0; k < nf; k++) F[k] = 2.0 * s->F[k] - s->F_prev[k]; /* linear prediction */
     for (int d = 0; d < s->nfix; d++) { /* what F reads but cannot move: F-free values */
@@ -174,14 +255,19 @@ int nm_step(nm_stepper *s, const double *p, nm_force_fn force, void *ctx, double
     while (!converged) {
         if (it >= maxit) return NM_ENOCONV;
         it++;
-        for (int r = 0; r < s->nit; r++) { /* q = base + G F where F both reads and moves */
-            const int i = s->gi[r];
-            const double *g = s->G + r * NM_MAX_F;
-            double x = base[i];
-            for (int k = 0; k < NM_MAX_F; k++) x += g[k] * F[k];
-            qn[i] = x;
-            qdn[i] = a1 * (x - s->q[i]) - s->qd[i];
-        }
+#ifndef NM_NO_KERNEL
+        if (kernel)
+            nmk_iterate(s, F, base, a1, qn, qdn);
+        else
+#endif
+            for (int r = 0; r < s->nit; r++) { /* q = base + G F where F both reads and moves */
+                const int i = s->gi[r];
+                const double *g = s->G + r * NM_MAX_F;
+                double x = base[i];
+                for (int k = 0; k < NM_MAX_F; k++) x += g[k] * F[k];
+                qn[i] = x;
+                qdn[i] = a1 * (x - s->q[i]) - s->qd[i];
+            }
         if (force(ctx, qn, qdn, Fn) != 0) return NM_EFORCE;
         double diff = 0.0, sum = 0.0;
         for (int k = 0; k < NM_MAX_F; k++) { /* zeros beyond nf change nothing */
@@ -196,12 +282,17 @@ int nm_step(nm_stepper *s, const double *p, nm_force_fn force, void *ctx, double
     /* commit: the full state with the converged F, into locals first so that a failure
      * leaves s untouched */
     memcpy(qn, base, sizeof qn);
-    for (int r = 0; r < s->ng; r++) {
-        const double *g = s->G + r * NM_MAX_F;
-        double x = base[s->gi[r]];
-        for (int k = 0; k < NM_MAX_F; k++) x += g[k] * F[k];
-        qn[s->gi[r]] = x;
-    }
+#ifndef NM_NO_KERNEL
+    if (kernel)
+        nmk_commit(s, F, base, qn);
+    else
+#endif
+        for (int r = 0; r < s->ng; r++) {
+            const double *g = s->G + r * NM_MAX_F;
+            double x = base[s->gi[r]];
+            for (int k = 0; k < NM_MAX_F; k++) x += g[k] * F[k];
+            qn[s->gi[r]] = x;
+        }
     for (int i = 0; i < NM_MAX_N; i++) {
         const double dq = qn[i] - s->q[i];
         qdn[i] = a1 * dq - s->qd[i];
@@ -219,6 +310,11 @@ int nm_step(nm_stepper *s, const double *p, nm_force_fn force, void *ctx, double
     s->steps += 1.0;
     s->iterations_total += it;
     return it;
+}
+
+int nm_step(nm_stepper *s, const double *p, nm_force_fn force, void *ctx, double eps, int maxit)
+{
+    return s->kernel ? step(s, p, force, ctx, eps, maxit, 1) : step(s, p, force, ctx, eps, maxit, 0);
 }
 
 /* part: -1 strictly lower, +1 strictly upper, 0 anywhere in the n x n matrix */
@@ -254,5 +350,10 @@ int nm_valid(const nm_stepper *s)
         for (int r = 0; r < s->ng; r++)
             if (s->G[r * NM_MAX_F + k] != 0.0) return 0;
     }
+#ifndef NM_NO_KERNEL
+    if (s->kernel != 0 && !(s->kernel == 1 && kernel_matches(s))) return 0;
+#else
+    if (s->kernel != 0) return 0;
+#endif
     return csr_valid(&s->Cs, n, 0) && csr_valid(&s->L, n, -1) && csr_valid(&s->Lt, n, 1) && s->h > 0.0;
 }
