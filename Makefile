@@ -8,6 +8,8 @@ BUILD  := build
 # look-up until a compile needs it, i.e. after `deps` has installed fmpy.
 FMI_HEADERS = $(shell $(PYTHON) -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
 CC     ?= cc
+# the build-time generators that are C programs run on the build machine (differs when cross-compiling)
+HOSTCC ?= $(CC)
 OPT    ?= -O3
 CWARN  := -std=c99 -Wall -Wextra -Werror -pedantic
 CFLAGS_FMU = $(CWARN) $(OPT) -fPIC -fvisibility=hidden
@@ -71,7 +73,7 @@ define KERNEL_template
 $(1)/gen/RailVehicle/nm_kernel.h: fmu_src/tools/gen_kernel.c $(RailVehicle_DIR)/rv_physics.c $(RailVehicle_DIR)/newmark.c \
     $(RailVehicle_DIR)/rv_physics.h $(RailVehicle_DIR)/newmark.h $(1)/gen/RailVehicle/model_vars.h
 	@mkdir -p $$(@D)
-	$$(CC) $(CWARN) -O1 -DNM_NO_KERNEL -I$(1)/gen/RailVehicle -I$(RailVehicle_DIR) -Ifmu_src/common \
+	$$(HOSTCC) $(CWARN) -O1 -DNM_NO_KERNEL -I$(1)/gen/RailVehicle -I$(RailVehicle_DIR) -Ifmu_src/common \
 	    -o $$(@D)/gen_kernel $$< $(RailVehicle_DIR)/rv_physics.c $(RailVehicle_DIR)/newmark.c -lm
 	$$(@D)/gen_kernel > $$@.tmp && mv $$@.tmp $$@
 endef

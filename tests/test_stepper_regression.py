@@ -13,6 +13,8 @@ checks that such a change is caught, so the tolerance is not vacuous). No timing
 measured by `make bench`."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -129,3 +131,36 @@ def test_generated_kernel_is_bit_identical_to_the_loops(tmp_path, params):
     assert runs[0]["meanIterations"][-1] > 1.0
     for n in outs:
         assert np.array_equal(runs[0][n], runs[1][n]), n
+
+
+def test_restored_state_must_keep_the_kernels_pattern():
+    """The kernel indexes with constants, so a restored FMU state that claims the kernel must still
+    have its pattern: one column index of C moved (to another valid column) with the checksum
+    recomputed is refused, while the same bytes restore when left intact. The generic path would
+    accept that index (it is in range), so only the kernel's own check can catch it."""
+    import re
+    import struct
+    import fmi2_ctypes as F
+    from railfmu.fmu import fmu_path, unzipped_fmu
+    fmu = F.FMU(fmu_path("RailVehicle"))
+    header = (Path(unzipped_fmu(fmu_path("RailVehicle"))) / "sources" / "nm_kernel.h").read_text()
+    cols = [int(x) for x in re.search(r"nmk_C_col\[\d+\] = \{([^}]*)\}", header).group(1).split(",")]
+    with fmu.instantiate() as s:
+        assert s.init() == F.OK and s.do_step(0.0, 0.01) == F.OK
+        _, state = s.get_state()
+        st, data = s.serialize(state)
+        s.free_state(state)
+    assert st == F.OK
+    pattern = struct.pack(f"<{len(cols)}i", *cols)
+    at = data.find(pattern)
+    assert at > 0 and data.find(pattern, at + 1) < 0          # the stepper's C, once
+    forged = bytearray(data)
+    forged[at:at + 4] = struct.pack("<i", cols[0] + 1)        # row 0: column 0 -> 1, still in range
+    with fmu.instantiate(name="victim") as v:
+        st, state = v.deserialize(bytes(F.with_checksum(forged)))
+        assert st == F.ERROR and not state
+        assert "checksum" not in v.messages()[-1]
+        v.reset()
+        st, state = v.deserialize(data)
+        assert st == F.OK
+        v.free_state(state)
