@@ -145,3 +145,60 @@ def test_dask_local_cluster_gives_the_rows_of_the_process_pool(tmp_path, vehicle
             assert np.array_equal(a, b, equal_nan=True), name       # the same runs, bit for bit
         else:
             assert list(a) == list(b), name
+
+
+# ---- sweeps on irregular track (speeds x parameters x track seeds) ----
+
+def test_track_sweep_rows_and_the_linear_vertical_response(tmp_path, vehicle_fmu):
+    """One row per speed x seed on irregular track, with the ride and safety columns. Physics check:
+    K* does not couple the vertical coordinates to the lateral ones and F acts on the lateral rows
+    only, so the car body's vertical response is linear in the vertical rail input; with the same
+    seed (the same phases) the 'high' level is the 'low' one scaled by sqrt(A_v,high / A_v,low)
+    (coefficients of the coupling issue, tests/test_track.py), so the body's largest vertical
+    acceleration scales by exactly that factor, and Sperling's Wz (the 1/6.67 power of an integral
+    of the squared acceleration) by its 2/6.67 power, although the lateral motion hunts with flange
+    impacts."""
+    from test_track import COEF
+    runs = {lvl: sweep([250.0], tmp_path / lvl, duration=4.0, window=2.0, track=lvl, seeds=[1, 2], workers=2,
+                       fmu=vehicle_fmu, progress=False) for lvl in ("low", "high")}
+    for lvl, rows in runs.items():
+        assert len(rows) == 2 and not any(rows["error"]), rows["error"]
+        assert sorted(rows["seed"]) == [1.0, 2.0]
+        assert np.all(np.isfinite(rows["Wz_vertical"])) and np.all(rows["Wz_vertical"] > 0)
+        assert rows["Wz_vertical"][0] != rows["Wz_vertical"][1]       # another seed, another track
+    k = np.sqrt(COEF["high"][0] / COEF["low"][0])
+    lo, hi = (np.sort(runs[lvl], order="seed") for lvl in ("low", "high"))
+    acc = hi["max_abs_body_vertical_acc_ms2"] / lo["max_abs_body_vertical_acc_ms2"]
+    assert np.allclose(acc, k, rtol=1e-6), (acc, k)
+    assert np.allclose(hi["Wz_vertical"] / lo["Wz_vertical"], k ** (2 / 6.67), rtol=1e-6)
+    assert np.any(hi["flange_contact"])                               # the lateral side is nonlinear
+
+
+def test_track_sweep_resumes_with_new_seeds_and_refuses_mixing(tmp_path, vehicle_fmu):
+    kw = dict(duration=2.0, window=1.0, workers=1, fmu=vehicle_fmu, progress=False)
+    first = sweep([250.0], tmp_path / "s", track="low", seeds=[1], **kw)
+    more = sweep([250.0], tmp_path / "s", track="low", seeds=[1, 3], **kw)    # only seed 3 is new
+    assert sorted(more["seed"]) == [1.0, 3.0] and len(_data_lines(tmp_path / "s" / CSV_NAME)) == 2
+    old = more[more["seed"] == 1.0][0]
+    assert old["elapsed_s"] == first[0]["elapsed_s"]                          # the row kept, not rerun
+    with pytest.raises(ValueError, match="other settings"):
+        sweep([250.0], tmp_path / "s", track="high", seeds=[1], **kw)
+    with pytest.raises(ValueError, match="columns"):
+        sweep([250.0], tmp_path / "s", **kw)                                   # rigid rows into a track sweep
+
+
+def test_track_sweep_bad_input_gives_clear_errors(tmp_path, vehicle_fmu):
+    kw = dict(duration=2.0, window=1.0, fmu=vehicle_fmu, progress=False)
+    with pytest.raises(ValueError, match="track = 'medium'"):
+        sweep([250.0], tmp_path / "a", track="medium", **kw)
+    with pytest.raises(ValueError, match="give track"):
+        sweep([250.0], tmp_path / "b", seeds=[1], **kw)
+    with pytest.raises(ValueError, match="seed -1"):
+        sweep([250.0], tmp_path / "c", track="low", seeds=[-1], **kw)
+    with pytest.raises(ValueError, match="multiple of H"):
+        sweep([250.0], tmp_path / "d", track="low", output_interval=0.0125, H=0.01, **kw)
+    with pytest.raises(ValueError, match="local pool"):
+        sweep([250.0], tmp_path / "e", track="low", scheduler="tcp://127.0.0.1:1", **kw)
+    r = subprocess.run(_cli("sweep", "--out", str(tmp_path / "f"), "--track", "low", "--seeds", "5-2"), env=_env(),
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "range of seeds" in r.stderr

@@ -22,12 +22,14 @@ def _positive(kind):
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from .sweep import SweepIncomplete, parse_grid, speed_range, sweep
+    from .sweep import SweepIncomplete, parse_grid, parse_seeds, speed_range, sweep
     speeds = speed_range(args.from_kmh, args.to_kmh, args.step)
+    seeds = parse_seeds(args.seeds) if args.seeds is not None else None
     try:
         rows = sweep(speeds, args.out, duration=args.duration, sets=parse_grid(args.set), workers=args.workers,
                      scheduler=args.scheduler, window=args.window, output_interval=args.output_interval,
-                     progress=not args.no_progress, retry_failed=args.retry_failed)
+                     progress=not args.no_progress, retry_failed=args.retry_failed, track=args.track,
+                     seeds=seeds, H=args.H)
     except SweepIncomplete as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 3
@@ -36,14 +38,17 @@ def cmd_sweep(args: argparse.Namespace) -> int:
               file=sys.stderr)
         return 130
     order = sorted(range(len(rows)), key=lambda k: (rows["case"][k].split(";")[1:], rows["speed_kmh"][k]))
-    print(f"{'case':<40} {'motion':<9} {'max|q1| mm':>10} {'f Hz':>6} {'flange':>6}")
+    track = "Wz_lateral" in (rows.dtype.names or ())
+    print(f"{'case':<40} {'motion':<9} {'max|q1| mm':>10} {'f Hz':>6} {'flange':>6}"
+          + (f" {'Wz lat':>6} {'Wz vert':>7} {'max Y/Q':>7}" if track else ""))
     for k in order:
         r = rows[k]
         if r["error"]:
             print(f"{r['case']:<40} failed: {r['error']}")
         else:
             print(f"{r['case']:<40} {r['motion']:<9} {r['max_abs_q1_mm']:10.4g} {r['crossing_frequency_hz']:6.3f} "
-                  f"{r['flange_wheelsets'] or '-':>6}")
+                  f"{r['flange_wheelsets'] or '-':>6}"
+                  + (f" {r['Wz_lateral']:6.2f} {r['Wz_vertical']:7.2f} {r['max_YQ']:7.3f}" if track else ""))
     print(f"wrote {Path(args.out) / 'sweep.csv'} ({len(rows)} rows)")
     return 1 if any(rows["error"]) else 0
 
@@ -110,6 +115,13 @@ def add_stability_commands(sub) -> None:
                    help="parameter or start value (SI); several values make several cases")
     s.add_argument("--window", type=_positive(float), default=10.0, help="summarised last part of each run [s] (default 10)")
     s.add_argument("--output-interval", type=_positive(float), default=0.01, help="sampling interval [s] (default 0.01)")
+    s.add_argument("--track", choices=["low", "high"], default=None,
+                   help="run on irregular track (German high-speed spectrum, low or high disturbance) instead of "
+                        "the paper's rigid track; adds the ride and safety columns")
+    s.add_argument("--seeds", default=None, metavar="SEEDS",
+                   help="track seeds, each a separate case: '1-20', '1,4,9' (default 1; needs --track)")
+    s.add_argument("--H", type=_positive(float), default=1e-3,
+                   help="communication step with the Track FMU [s] (default 0.001; --track only)")
     s.add_argument("--retry-failed", action="store_true", help="run the cases that failed before again")
     s.add_argument("--no-progress", action="store_true", help="no progress bar")
     s.set_defaults(func=cmd_sweep)

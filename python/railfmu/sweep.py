@@ -13,6 +13,12 @@ case, incrementally, to ``DIR/sweep.csv``.
 - A case that raises is recorded with its error (column ``error``) and does not stop the others;
   ``retry_failed`` runs such cases again.
 
+- On irregular track (``track="low"`` or ``"high"``: the German high-speed spectra of the Track
+  FMU) every case is also run for every seed of ``seeds``: the vehicle is co-simulated with a
+  Track FMU (railfmu.cosim, communication step ``H``), and the rows gain the seed and the ride and
+  safety figures of the window (Sperling Wz, Y/Q, body accelerations). Such sweeps run on the local
+  pool and find Track.fmu next to the vehicle FMU.
+
 Amplitudes, rms and frequencies are taken over the last ``window`` seconds (default 10 s, the
 quasi-steady state). Column units are in their names (mm, Hz, kN, s); speeds in km/h.
 """
@@ -25,6 +31,7 @@ import itertools
 import json
 import math
 import os
+import re
 import sys
 import tempfile
 import time
@@ -67,6 +74,19 @@ _METRICS = [
 ]
 
 
+#: extra columns of a sweep on irregular track, over the window (railfmu.cosim_cli.track_summary)
+_TRACK_METRICS = [
+    ("Wz_lateral", float),          # Sperling ride index, body lateral: worst of centre and over the trucks
+    ("Wz_vertical", float),         # the same, vertical
+    ("max_YQ", float),              # largest Y/Q of any wheel
+    ("max_YQ_2m_mean", float),      # largest Y/Q as a sliding mean over 2 m of track
+    ("max_abs_body_lateral_acc_ms2", float),   # body centre, m/s^2
+    ("max_abs_body_vertical_acc_ms2", float),  # body centre, m/s^2
+]
+
+#: track spectra a sweep can run on (TrackSpec names, without "none")
+TRACK_SPECTRA = ("low", "high")
+
 #: hunting: a wheelset's lateral amplitude over the last HUNTING_TAIL s of the window reaches this
 #: fraction of the flange clearance d (the motion "exhausts the clearance", as the TSI defines
 #: instability; the sampled maximum of a flange-bounded cycle lies within ~3 % of d, while the
@@ -77,9 +97,10 @@ HUNTING_FRACTION = 0.9
 HUNTING_TAIL = 2.0
 
 
-def metrics_dtype() -> list:
-    """numpy dtype (list of (name, type)) of the per-run metrics."""
-    return list(_METRICS)
+def metrics_dtype(track: bool = False) -> list:
+    """numpy dtype (list of (name, type)) of the per-run metrics (with `track`: of a sweep on
+    irregular track)."""
+    return list(_METRICS) + (list(_TRACK_METRICS) if track else [])
 
 
 def window_metrics(res: np.ndarray, speed_kmh: float, window: float, axle_load: float, clearance: float) -> dict:
@@ -179,14 +200,17 @@ def parse_grid(items: Sequence[str] | None) -> dict[str, list[float]]:
     return out
 
 
-def case_key(speed_kmh: float, params: Mapping[str, float]) -> str:
-    """Identity of a case, as written to the ``case`` column: 'speed_kmh=250;mu=0.06'."""
-    return ";".join([f"speed_kmh={speed_kmh!r}"] + [f"{k}={float(v)!r}" for k, v in params.items()])
+def case_key(speed_kmh: float, params: Mapping[str, float], seed: int | None = None) -> str:
+    """Identity of a case, as written to the ``case`` column: 'speed_kmh=250;mu=0.06' (on
+    irregular track 'speed_kmh=250;seed=3;mu=0.06')."""
+    return ";".join([f"speed_kmh={speed_kmh!r}"] + ([f"seed={int(seed)}"] if seed is not None else [])
+                    + [f"{k}={float(v)!r}" for k, v in params.items()])
 
 
-def make_cases(speeds_kmh: Sequence[float], sets: Mapping[str, float | Sequence[float]] | None = None) -> list[dict]:
-    """Every speed x every combination of the `sets` values: dicts with 'case', 'speed_kmh',
-    'params'. Duplicate cases are dropped."""
+def make_cases(speeds_kmh: Sequence[float], sets: Mapping[str, float | Sequence[float]] | None = None,
+               seeds: Sequence[int] | None = None) -> list[dict]:
+    """Every speed x every combination of the `sets` values (x every track seed, if `seeds`):
+    dicts with 'case', 'speed_kmh', 'params' (and 'seed'). Duplicate cases are dropped."""
     grid = {k: ([float(v)] if np.isscalar(v) else [float(x) for x in v]) for k, v in (sets or {}).items()}
     for k, vals in grid.items():
         if not vals:
@@ -195,12 +219,36 @@ def make_cases(speeds_kmh: Sequence[float], sets: Mapping[str, float | Sequence[
     cases, seen = [], set()
     for combo in itertools.product(*[grid[n] for n in names]):
         params = dict(zip(names, combo))
-        for s in speeds_kmh:
-            key = case_key(float(s), params)
-            if key not in seen:
-                seen.add(key)
-                cases.append(dict(case=key, speed_kmh=float(s), params=params))
+        for seed in (seeds if seeds is not None else [None]):
+            for s in speeds_kmh:
+                key = case_key(float(s), params, seed)
+                if key not in seen:
+                    seen.add(key)
+                    case = dict(case=key, speed_kmh=float(s), params=params)
+                    if seed is not None:
+                        case["seed"] = int(seed)
+                    cases.append(case)
     return cases
+
+
+def parse_seeds(text: str) -> list[int]:
+    """``--seeds`` text to seeds: '1-20', '1,4,9' or a mix ('1-3,10'); each an integer >= 0."""
+    out: list[int] = []
+    for part in (text or "").split(","):
+        m = re.fullmatch(r"\s*(\d+)\s*(?:-\s*(\d+)\s*)?", part)
+        if not m or (m.group(2) is not None and int(m.group(2)) < int(m.group(1))):
+            raise ValueError(f"--seeds {text!r}: {part.strip()!r} is not a seed or a range of seeds (e.g. 1-20)")
+        lo = int(m.group(1))
+        hi = int(m.group(2)) if m.group(2) is not None else lo
+        if hi - lo > 100000:
+            raise ValueError(f"--seeds {text!r}: {hi - lo + 1} seeds is too many")
+        out.extend(range(lo, hi + 1))
+    for s in out:
+        if not 0 <= s <= 2147483647:
+            raise ValueError(f"--seeds {text!r}: seed {s} is outside [0, 2147483647]")
+    if len(out) > 100000:
+        raise ValueError(f"--seeds {text!r}: {len(out)} seeds is too many")
+    return list(dict.fromkeys(out))
 
 
 # ------------------------------------------------------------------------------------------------
@@ -229,14 +277,21 @@ def run_case(case: Mapping, settings: Mapping, fmu: str | bytes) -> dict:
     from .stability import RECORD, model_parameter, static_axle_load
     t0 = time.perf_counter()
     row = dict(case=case["case"], speed_kmh=case["speed_kmh"], **case["params"], duration_s=settings["duration"])
+    if "seed" in case:
+        row["seed"] = case["seed"]
     try:
         path = _local_fmu(fmu)
-        res = simulate(speed_kmh=case["speed_kmh"], duration=settings["duration"],
-                       output_interval=settings["output_interval"], start_values=case["params"],
-                       outputs=RECORD, fmu=path, progress=False)
+        if settings.get("track"):
+            res, ride = _track_run(case, settings, Path(path))
+        else:
+            res = simulate(speed_kmh=case["speed_kmh"], duration=settings["duration"],
+                           output_interval=settings["output_interval"], start_values=case["params"],
+                           outputs=RECORD, fmu=path, progress=False)
+            ride = {}
         axle = static_axle_load(case["params"], path)
         d = model_parameter("d", case["params"], path)
         row.update(window_metrics(res, case["speed_kmh"], settings["window"], axle, d))
+        row.update(ride)
         row["error"] = ""
     except Exception as exc:  # recorded, not raised: the other cases go on
         row["error"] = f"{type(exc).__name__}: {exc}".replace("\r", " ").replace("\n", " | ")
@@ -244,14 +299,32 @@ def run_case(case: Mapping, settings: Mapping, fmu: str | bytes) -> dict:
     return row
 
 
+def _track_run(case: Mapping, settings: Mapping, path: Path) -> tuple[np.ndarray, dict]:
+    """One case on irregular track: the vehicle FMU `path` co-simulated with Track.fmu from the
+    same directory. Returns the vehicle's outputs (sampled every output_interval) and the ride
+    and safety figures of the window."""
+    from .cosim import TrackSpec, cosimulate, wheelset_offsets
+    from .cosim_cli import track_summary
+    H, dt = settings["H"], settings["output_interval"]
+    r = cosimulate(1, case["speed_kmh"], settings["duration"], track=TrackSpec(spectrum=settings["track"], seed=case["seed"]),
+                   H=H, vehicle_start_values=case["params"], record_every=int(round(dt / H)), fmu_dir=path.parent)
+    off = wheelset_offsets(case["params"])
+    v = track_summary(r, settings["duration"] - settings["window"], float(off[0] + off[1]) / 2)["vehicles"][0]
+    ride = dict(Wz_lateral=v["Wz_lateral"], Wz_vertical=v["Wz_vertical"], max_YQ=v["max_YQ"],
+                max_YQ_2m_mean=v["max_YQ_2m_mean"], max_abs_body_lateral_acc_ms2=v["max_abs_body_lateral_acc"],
+                max_abs_body_vertical_acc_ms2=v["max_abs_body_vertical_acc"])
+    return r.vehicles[0], ride
+
+
 # ------------------------------------------------------------------------------------------------
 # the CSV
 
 
-def columns(set_names: Sequence[str]) -> list[str]:
-    """CSV header: case, speed_kmh, the --set names, duration_s, the metrics, elapsed_s, error."""
-    return (["case", "speed_kmh"] + list(set_names) + ["duration_s"]
-            + [n for n, _ in _METRICS if n != "speed_kmh"] + ["elapsed_s", "error"])
+def columns(set_names: Sequence[str], track: bool = False) -> list[str]:
+    """CSV header: case, speed_kmh, (seed,) the --set names, duration_s, the metrics (and the
+    track metrics), elapsed_s, error."""
+    return (["case", "speed_kmh"] + (["seed"] if track else []) + list(set_names) + ["duration_s"]
+            + [n for n, _ in metrics_dtype(track) if n != "speed_kmh"] + ["elapsed_s", "error"])
 
 
 def _format(x) -> str:
@@ -287,7 +360,7 @@ def read_sweep(path: Path | str) -> np.ndarray:
     if path.is_dir():
         path = path / CSV_NAME
     header, rows = read_rows(path)
-    types = dict(_METRICS)
+    types = dict(_METRICS + _TRACK_METRICS)
     dt = []
     for name in header:
         if name in ("case", "error"):
@@ -319,9 +392,12 @@ def fmu_digest(path: Path | str) -> str:
 
 
 def _settings_meta(duration: float, output_interval: float, window: float, set_names: Sequence[str],
-                   fmu: Path) -> dict:
-    return dict(duration_s=float(duration), output_interval_s=float(output_interval), window_s=float(window),
+                   fmu: Path, track: str | None = None, H: float | None = None) -> dict:
+    meta = dict(duration_s=float(duration), output_interval_s=float(output_interval), window_s=float(window),
                 set_names=list(set_names), fmu_sha256=fmu_digest(fmu))
+    if track:
+        meta.update(track=track, H_s=float(H), track_fmu_sha256=fmu_digest(fmu.parent / "Track.fmu"))
+    return meta
 
 
 def _prepare_dir(out: Path, meta: dict, header: list[str], retry_failed: bool) -> set[str]:
@@ -381,19 +457,39 @@ class SweepIncomplete(RuntimeError):
 def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
           sets: Mapping[str, float | Sequence[float]] | None = None, workers: int | None = None,
           scheduler: str | None = None, window: float = 10.0, output_interval: float = 0.01,
-          fmu: Path | str | None = None, progress: bool = True, retry_failed: bool = False) -> np.ndarray:
+          fmu: Path | str | None = None, progress: bool = True, retry_failed: bool = False,
+          track: str | None = None, seeds: Sequence[int] | None = None, H: float = 1e-3) -> np.ndarray:
     """Run every speed (km/h) x `sets` combination for `duration` s and write DIR/sweep.csv.
 
     sets: {parameter name: value or list of values} (SI units), e.g. {'mu': [0.05, 0.06]}.
     workers: local processes (default: the CPU count, at most the number of cases).
     scheduler: a dask.distributed scheduler address ('tcp://host:8786'); then the cases run on
     that cluster instead. window: the summarised last part of each run (s).
+    track: 'low' or 'high' to run on irregular track (default: the paper's rigid track), each
+    case once per seed of `seeds` (default [1]), co-simulated with Track.fmu (found next to the
+    vehicle FMU) at communication step H (s; output_interval must be a multiple of it).
     Returns all rows of DIR/sweep.csv (read_sweep). Raises ValueError for bad arguments and
     SweepIncomplete if a worker was lost (the finished rows are kept)."""
     from .simulate import check_start_values
-    for name, x in (("duration", duration), ("window", window), ("output_interval", output_interval)):
+    for name, x in (("duration", duration), ("window", window), ("output_interval", output_interval), ("H", H)):
         if not (isinstance(x, (int, float)) and math.isfinite(x) and x > 0):
             raise ValueError(f"{name} = {x!r} s must be a finite number > 0")
+    if track is None and seeds is not None:
+        raise ValueError("seeds are the irregular track's: give track='low' or 'high' as well")
+    if track is not None:
+        if track not in TRACK_SPECTRA:
+            raise ValueError(f"track = {track!r}: use one of {', '.join(TRACK_SPECTRA)}")
+        seeds = [1] if seeds is None else list(seeds)
+        if not seeds:
+            raise ValueError("seeds: no seeds given")
+        for s in seeds:
+            if isinstance(s, bool) or not isinstance(s, (int, np.integer)) or not 0 <= s <= 2147483647:
+                raise ValueError(f"seed {s!r} must be an integer in [0, 2147483647]")
+        if scheduler:
+            raise ValueError("a sweep on irregular track runs on the local pool (--workers), not on --scheduler")
+        k = output_interval / H
+        if abs(k - round(k)) > 1e-9 * k or round(k) < 1:
+            raise ValueError(f"output_interval = {output_interval} s must be a multiple of H = {H} s")
     if window > duration:
         raise ValueError(f"window = {window} s is longer than the run ({duration} s)")
     if window < 40 * output_interval:
@@ -405,15 +501,20 @@ def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
         if not (math.isfinite(s) and 0 < s <= 720):
             raise ValueError(f"speed {s!r} km/h must lie in (0, 720]")
     path = Path(fmu) if fmu is not None else fmu_path()
-    cases = make_cases(speeds, sets)
+    if track is not None and not (path.parent / "Track.fmu").exists():
+        raise ValueError(f"a sweep on irregular track needs Track.fmu next to {path} (make fmus builds it)")
+    cases = make_cases(speeds, sets, seeds if track is not None else None)
     set_names = list(cases[0]["params"]) if cases else []
     for params in {tuple(c["params"].items()) for c in cases}:
         check_start_values(dict(params), path)   # unknown names and bad values fail here, before any run
     out = Path(out)
-    header = columns(set_names)
-    done = _prepare_dir(out, _settings_meta(duration, output_interval, window, set_names, path), header, retry_failed)
+    header = columns(set_names, track is not None)
+    meta = _settings_meta(duration, output_interval, window, set_names, path, track, H)
+    done = _prepare_dir(out, meta, header, retry_failed)
     todo = [c for c in cases if c["case"] not in done]
     settings = dict(duration=float(duration), output_interval=float(output_interval), window=float(window))
+    if track is not None:
+        settings.update(track=track, H=float(H))
     bar = None
     if progress:
         from tqdm import tqdm
