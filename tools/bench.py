@@ -16,7 +16,8 @@ machine's speed and load cancel as far as they can. Benchmarks, not tests: nothi
    the tests' numpy Newmark (what a Python user would write) and scipy's solve_ivp (LSODA and
    Radau, at the loosest tolerance whose error is no larger than ours against a fine reference),
    as speed-up factors of the stepper alone and of the FMU end to end.
-4. The paper's sweep (15 speeds, 160-300 km/h, 60 s each) on all cores with railfmu.sweep.
+4. The paper's sweep (15 speeds, 160-300 km/h, 60 s each) on all cores with railfmu.sweep, and a
+   sweep on irregular track (3 speeds x 4 track seeds, 10 s each, co-simulated with Track.fmu).
 5. Coupled runs: 1, 2, 4, 8, 16 vehicles on a bridge (railfmu.cosim), cost per vehicle.
 Writes everything to --json (build/bench.json).
 """
@@ -231,8 +232,23 @@ def paper_sweep(duration: float) -> dict:
     print(f"  {len(speeds)} cases in {wall:.2f} s wall ({len(speeds) * duration / wall:.0f} x real time overall); "
           f"the cases' own times add up to {serial:.2f} s, so the pool gives {serial / wall:.2f} x on "
           f"{os.cpu_count()} cores" + (f"; {len(errors)} cases FAILED" if errors else ""))
-    return dict(available=True, cases=len(speeds), wall_s=wall, sum_case_s=serial, parallel_speedup=serial / wall,
-                failed=len(errors))
+    out = dict(available=True, cases=len(speeds), wall_s=wall, sum_case_s=serial, parallel_speedup=serial / wall,
+               failed=len(errors))
+    # the same tool on irregular track: speeds x track seeds, each case co-simulated with Track.fmu
+    t_speeds, seeds, t_dur = [200.0, 250.0, 300.0], list(range(1, 5)), min(duration, 10.0)
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        rows = sweep(t_speeds, tmp, duration=t_dur, window=t_dur / 2, workers=os.cpu_count(), progress=False,
+                     track="high", seeds=seeds)
+        wall = time.perf_counter() - t0
+    n = len(rows)
+    bad = sum(1 for e in rows["error"] if e)
+    print(f"  on irregular track ('high', H = 1 ms): {len(t_speeds)} speeds x {len(seeds)} seeds, {t_dur:g} s each: "
+          f"{n} cases in {wall:.2f} s wall ({n * t_dur / wall:.0f} x real time overall, "
+          f"{float(np.sum(rows['elapsed_s'])) / n * 1e3 / t_dur:.0f} ms per simulated s per case)"
+          + (f"; {bad} cases FAILED" if bad else ""))
+    out["track"] = dict(cases=n, duration_s=t_dur, wall_s=wall, sum_case_s=float(np.sum(rows["elapsed_s"])), failed=bad)
+    return out
 
 
 # ---------------------------------------------------------------------------- 5. coupling ----
