@@ -49,12 +49,19 @@ static void to_pattern(nm_csr *S, const double *A, int n, const int *row, const 
         }
 }
 
-/* 1 if s's C, L, L^T and G rows have exactly the generated kernel's pattern */
-static int kernel_matches(const nm_stepper *s)
+/* 1 if s has the kernel's sizes and rows of G */
+static int kernel_shape(const nm_stepper *s)
 {
     if (s->n != NMK_N || s->nf != NMK_NF || s->ng != NMK_NG || s->nit != NMK_NIT) return 0;
     for (int r = 0; r < NMK_NG; r++)
         if (s->gi[r] != nmk_gi[r]) return 0;
+    return 1;
+}
+
+/* 1 if s's C, L, L^T and G rows have exactly the generated kernel's pattern */
+static int kernel_matches(const nm_stepper *s)
+{
+    if (!kernel_shape(s)) return 0;
     const nm_csr *S[3] = {&s->Cs, &s->L, &s->Lt};
     const int *row[3] = {nmk_C_row, nmk_L_row, nmk_Lt_row}, *col[3] = {nmk_C_col, nmk_L_col, nmk_Lt_col};
     for (int m = 0; m < 3; m++) {
@@ -97,7 +104,6 @@ int nm_init(nm_stepper *s, int n, int nf, const double *Bdiag, const double *C, 
     memcpy(s->Bd, Bdiag, sizeof(double) * (size_t)n);
     memcpy(s->C, C, sizeof(double) * (size_t)(n * n));
     memcpy(s->K, K, sizeof(double) * (size_t)(n * n));
-    to_csr(&s->Cs, C, n, 0);
     return 0;
 }
 
@@ -163,9 +169,7 @@ int nm_set_step(nm_stepper *s, double h)
 #ifndef NM_NO_KERNEL
     /* the generated kernel if the matrices fit its pattern (explicit zeros where they have fewer
      * non-zeros), else the loops below on the plain patterns */
-    int match = n == NMK_N && nf == NMK_NF && s->ng == NMK_NG && s->nit == NMK_NIT;
-    for (int r = 0; match && r < NMK_NG; r++) match = s->gi[r] == nmk_gi[r];
-    if (match && fits(s->C, n, 0, nmk_C_row, nmk_C_col) && fits(L, n, -1, nmk_L_row, nmk_L_col) &&
+    if (kernel_shape(s) && fits(s->C, n, 0, nmk_C_row, nmk_C_col) && fits(L, n, -1, nmk_L_row, nmk_L_col) &&
         fits(Lt, n, 1, nmk_Lt_row, nmk_Lt_col)) {
         to_pattern(&s->Cs, s->C, n, nmk_C_row, nmk_C_col);
         to_pattern(&s->L, L, n, nmk_L_row, nmk_L_col);
@@ -174,6 +178,9 @@ int nm_set_step(nm_stepper *s, double h)
     }
 #endif
     s->h = h;
+    s->a0 = 4.0 / (h * h);
+    s->a1 = 2.0 / h;
+    s->a2 = 4.0 / h;
     return 0;
 }
 
@@ -208,7 +215,7 @@ static inline int step(nm_stepper *s, const double *p, nm_force_fn force, void *
                 const int kernel)
 {
     const int n = s->n, nf = s->nf;
-    const double h = s->h, a0 = 4.0 / (h * h), a1 = 2.0 / h, a2 = 4.0 / h;
+    const double a0 = s->a0, a1 = s->a1, a2 = s->a2;
     const nm_csr *C = &s->Cs, *L = &s->L, *Lt = &s->Lt;
     /* Every vector is zero beyond n (and F beyond nf, as G is), so loops over the fixed sizes
      * NM_MAX_N, NM_MAX_F are harmless, and the compiler can unroll and vectorise them. */
@@ -355,5 +362,6 @@ int nm_valid(const nm_stepper *s)
 #else
     if (s->kernel != 0) return 0;
 #endif
-    return csr_valid(&s->Cs, n, 0) && csr_valid(&s->L, n, -1) && csr_valid(&s->Lt, n, 1) && s->h > 0.0;
+    if (!(s->h > 0.0) || s->a0 != 4.0 / (s->h * s->h) || s->a1 != 2.0 / s->h || s->a2 != 4.0 / s->h) return 0;
+    return csr_valid(&s->Cs, n, 0) && csr_valid(&s->L, n, -1) && csr_valid(&s->Lt, n, 1);
 }

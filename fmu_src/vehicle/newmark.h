@@ -48,6 +48,7 @@ typedef struct {
     int n, nf;                    /* unknowns; F acts on rows 0..nf-1 */
     int ndep, dep[NM_MAX_N];      /* coordinates F reads (q and q') */
     double h;                     /* step size the factorisation holds, s */
+    double a0, a1, a2;            /* Newmark's 4/h^2, 2/h, 4/h for that h (no division per step) */
     double Bd[NM_MAX_N];          /* diagonal of B */
     double C[NM_MAX_N * NM_MAX_N], K[NM_MAX_N * NM_MAX_N]; /* dense, row-major: for nm_set_step */
     nm_csr Cs;                    /* C without its zeros, for the right-hand side */
