@@ -60,6 +60,27 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* The core's effective clock, GHz, from a chain of dependent 64-bit integer multiplies (3 cycles
+ * each on current x86-64 cores): on a shared virtual machine it moves with the host's load, and
+ * the ns figures move with it, so it is printed beside them. NaN where there is no such probe. */
+static double probe_ghz(void)
+{
+#if defined(__GNUC__) && defined(__x86_64__)
+    double best = 0.0;
+    for (int rep = 0; rep < 5; rep++) {
+        unsigned long x = 3;
+        const long n = 20000000;
+        const double t0 = now_s();
+        for (long i = 0; i < n; i++) __asm__ volatile("imul %0, %0\n\timul %0, %0" : "+r"(x));
+        const double ghz = 2.0 * 3.0 * (double)n / (now_s() - t0) * 1e-9;
+        if (ghz > best) best = ghz;
+    }
+    return best;
+#else
+    return NAN;
+#endif
+}
+
 typedef struct {
     double best_s;        /* best wall time of one run, s */
     double mean_it;       /* mean force iterations per step */
@@ -166,6 +187,7 @@ int main(int argc, char **argv)
     FILE *js = json ? fopen(json, "w") : NULL;
     if (json && !js) { perror(json); return 1; }
     /* everything a run touches is these fixed-size structs: memory does not grow with duration */
+    const double ghz_before = probe_ghz();
     printf("stepper alone: h = %g s, epsilon = %g N, %g s simulated (%ld steps), best of %d; "
            "state %zu + %zu bytes (stepper + model)\n", h, eps, duration, steps, repeat, sizeof s, sizeof c.m);
     printf("%8s  %-9s %10s %12s %10s %9s\n", "km/h", "stepper", "ns/step", "real-time x", "mean it", "contact");
@@ -207,6 +229,13 @@ int main(int argc, char **argv)
             fprintf(js, "}%s\n", sp + 1 < nspeeds ? "," : "");
         }
     }
-    if (js) { fprintf(js, "  ]\n}\n"); fclose(js); }
+    const double ghz_after = probe_ghz();
+    printf("effective clock (dependent multiplies) %.2f GHz before, %.2f GHz after: the ns figures scale with it\n",
+           ghz_before, ghz_after);
+    if (js) {
+        fprintf(js, "  ],\n  \"effective_clock_ghz_before\": %.4g, \"effective_clock_ghz_after\": %.4g\n}\n",
+                ghz_before, ghz_after);
+        fclose(js);
+    }
     return 0;
 }
