@@ -276,15 +276,18 @@ static inline int step(nm_stepper *s, const double *p, nm_force_fn force, void *
                 qdn[i] = a1 * (x - s->q[i]) - s->qd[i];
             }
         if (force(ctx, qn, qdn, Fn) != 0) return NM_EFORCE;
-        double diff = 0.0, sum = 0.0;
-        for (int k = 0; k < NM_MAX_F; k++) { /* zeros beyond nf change nothing */
-            const double dk = fabs(Fn[k] - F[k]);
-            diff = dk > diff ? dk : diff;
-            sum += Fn[k]; /* NaN or Inf anywhere makes the sum non-finite */
-            F[k] = Fn[k];
-        }
-        if (!isfinite(sum)) return NM_ENONFINITE;
-        converged = diff < eps;
+        /* max |change| and sum (NaN or Inf anywhere makes it non-finite) in two independent
+         * lanes, which the compiler can run as one vector; zeros beyond nf change nothing */
+        double diff[2] = {0.0, 0.0}, sum[2] = {0.0, 0.0};
+        for (int k = 0; k < NM_MAX_F; k += 2)
+            for (int l = 0; l < 2; l++) {
+                const double dk = fabs(Fn[k + l] - F[k + l]);
+                diff[l] = dk > diff[l] ? dk : diff[l];
+                sum[l] += Fn[k + l];
+                F[k + l] = Fn[k + l];
+            }
+        if (!isfinite(sum[0] + sum[1])) return NM_ENONFINITE;
+        converged = diff[0] < eps && diff[1] < eps;
     }
     /* commit: the full state with the converged F, into locals first so that a failure
      * leaves s untouched */
@@ -305,9 +308,12 @@ static inline int step(nm_stepper *s, const double *p, nm_force_fn force, void *
         qdn[i] = a1 * dq - s->qd[i];
         qddn[i] = a0 * dq - a2 * s->qd[i] - s->qdd[i];
     }
-    double sum = 0.0; /* a non-finite q or q' makes q'' non-finite too (a0 > a1) */
-    for (int i = 0; i < n; i++) sum += qddn[i];
-    if (!isfinite(sum)) return NM_ENONFINITE;
+    double sum[2] = {0.0, 0.0}; /* a non-finite q or q' makes q'' non-finite too (a0 > a1) */
+    for (int i = 0; i < NM_MAX_N; i += 2) {
+        sum[0] += qddn[i];
+        sum[1] += qddn[i + 1];
+    }
+    if (!isfinite(sum[0] + sum[1])) return NM_ENONFINITE;
     memcpy(s->q, qn, sizeof qn);
     memcpy(s->qd, qdn, sizeof qdn);
     memcpy(s->qdd, qddn, sizeof qddn);
