@@ -131,6 +131,7 @@ def test_base_inputs_are_added_and_spectrum_none_is_no_irregularity(track_fmu):
     ({"lambdaMin": 10.0, "lambdaMax": 5.0}, "lambdaMax = 5 must be greater than lambdaMin = 10"),
     ({"lambdaMin": 0.0}, "lambdaMin = 0 must be > 0"),
     ({"b": 0.0}, "b = 0 must be > 0"),
+    ({"samplesPerLambda": 2000}, "samplesPerLambda"),
 ])
 def test_bad_parameters_are_refused_with_a_message(track_fmu, values, message):
     log = []
@@ -141,3 +142,31 @@ def test_bad_parameters_are_refused_with_a_message(track_fmu, values, message):
         simulate_fmu(str(track_fmu), stop_time=0.01, output_interval=1e-3, start_values=values, logger=logger,
                      validate=False)
     assert any(message in m for m in log), log
+
+
+def test_interpolated_profile_matches_the_exact_sum_at_fourth_order(track_fmu):
+    """The outputs interpolate the profile on samplesPerLambda points per lambdaMin (cubic Hermite
+    on exact values and slopes); samplesPerLambda = 0 sums every harmonic at every position. At
+    1,200 random positions over 5 km: the default 32 stays within 1e-6 of each profile's rms
+    (measured 2.5e-7 alignment, 2.8e-7 level, 9.6e-7 cross-level), and halving the spacing
+    shrinks the error about 16 times, as a cubic interpolant's h^4 error should (a coarser grid
+    gives 5.5e-6 at 16 and 6.7e-5 at 8 points: a factor 12-20 per halving). The rail rates,
+    v times the interpolant's slope, within 2e-4 of their rms (measured 5.4e-5)."""
+    rng = np.random.default_rng(1)
+    xs = np.sort(rng.uniform(-50.0, 5000.0, 1200))
+    exact = sample(track_fmu, xs, spectrum=2, samplesPerLambda=0)
+    rms = np.sqrt((exact ** 2).mean(axis=0))
+    err = {n: np.abs(sample(track_fmu, xs, spectrum=2, samplesPerLambda=n) - exact).max(axis=0) / rms for n in (8, 16, 32)}
+    assert np.all(err[32] < 1e-6), err[32]
+    for coarse, fine in ((8, 16), (16, 32)):
+        assert np.all((err[coarse] / err[fine] > 8) & (err[coarse] / err[fine] < 32)), (coarse, err[coarse] / err[fine])
+
+    def rates(n):
+        tr = Track(track_fmu, v=50.0, spectrum=2, samplesPerLambda=n)
+        names = [f"wheelset[{j}].rail.{q}" for j in range(1, 5) for q in ("vy", "vz")]
+        out = [tr.step(1e-3, {f"wheelset[{j}].x": 10.0 + 0.731 * k + 5.0 * j for j in range(1, 5)}, names)
+               for k in range(300)]
+        tr.close()
+        return np.array(out)
+    exact_rates = rates(0)
+    assert np.abs(rates(32) - exact_rates).max() < 2e-4 * np.sqrt((exact_rates ** 2).mean())

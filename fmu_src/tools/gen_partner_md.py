@@ -177,7 +177,7 @@ def bridge_md() -> str:
 # ----------------------------------------------------------------------------------- Track ----
 #: default band: wavelengths 3-150 m, the ranges D1-D3 of EN 13848-1 (3-25, 25-70, 70-150 m).
 TRACK_DEFAULTS = dict(spectrum=1, seed=1, lambdaMin=3.0, lambdaMax=150.0, nHarmonics=2048, b=0.75,
-                      v=250.0 / 3.6)
+                      samplesPerLambda=32, v=250.0 / 3.6)
 
 
 def track_md() -> str:
@@ -197,6 +197,10 @@ def track_md() -> str:
               type_="Integer", start=d["nHarmonics"], min_=1, max_=4096),
           Var("b", "parameter", "fixed", "half the rail gauge, in the cross-level spectrum", declared="Length",
               start=d["b"], min_=0.0),
+          Var("samplesPerLambda", "parameter", "fixed",
+              "grid points per lambdaMin on which the outputs are interpolated (cubic Hermite on exact values "
+              "and slopes); 0: the exact sum at every position (slower)",
+              type_="Integer", start=d["samplesPerLambda"], min_=0, max_=1024),
           Var("v", "parameter", "tunable",
               "speed of the wheelsets along the track: positions are advanced at v over a step, rail rates are "
               "v times the slope", declared="Velocity", start=d["v"], min_=-200.0, max_=200.0)]
@@ -227,7 +231,7 @@ def track_md() -> str:
                    f"cross-level irregularity under wheelset {j} as the spectrum defines it (rad); not an input of "
                    "RailVehicle, whose wheelsets have no roll", declared="Angle")]
     body, outputs = variables(vs)
-    head = header("Track", "47ce65b5-2b24-4356-aad1-519ea9a1edd0",
+    head = header("Track", "3d8ee105-7559-4c08-a52e-6684e4ebf97d",
                   "Track irregularities (alignment, level, cross-level) from the German high-speed track spectra "
                   "as a reproducible sum of harmonics, seen by the four wheelsets of one vehicle",
                   "The interface of the Track FMU (fmu_src/track): spectra and coefficients of issue 4, wavelengths\n"

@@ -36,7 +36,7 @@ static void update_outputs(fmu_instance *in)
     double *val = in->s.val;
     for (int j = 1; j <= TRACK_NW; j++) {
         double r[TI_NPROF], drds[TI_NPROF];
-        ti_eval(&d->prof, d->x_end[j - 1], r, drds);
+        ti_sample(&d->prof, d->x_end[j - 1], r, drds);
         val[VR_wheelset_rail_y(j)] = val[VR_wheelset_base_y(j)] + r[0];
         val[VR_wheelset_rail_z(j)] = val[VR_wheelset_base_z(j)] + r[1];
         val[VR_wheelset_rail_vy(j)] = val[VR_wheelset_base_vy(j)] + d->v * drds[0];
@@ -53,9 +53,9 @@ fmi2Status model_initialize(fmu_instance *in)
     memset(d, 0, sizeof *d);
     if (check_params(in) != fmi2OK) return fmi2Error;
     if (ti_init(&d->prof, (int)val[VR_spectrum], (uint64_t)val[VR_seed], val[VR_lambdaMin], val[VR_lambdaMax],
-                (int)val[VR_nHarmonics], val[VR_b]) != 0) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "spectrum = %g, nHarmonics = %g: out of range", val[VR_spectrum],
-                val[VR_nHarmonics]);
+                (int)val[VR_nHarmonics], val[VR_b], (int)val[VR_samplesPerLambda]) != 0) {
+        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "spectrum = %g, nHarmonics = %g, samplesPerLambda = %g: out of range",
+                val[VR_spectrum], val[VR_nHarmonics], val[VR_samplesPerLambda]);
         return fmi2Error;
     }
     d->v = val[VR_v];
@@ -89,5 +89,6 @@ fmi2Status model_do_step(fmu_instance *in, double H)
 
 int model_state_valid(const ModelData *d)
 {
-    return d->prof.n >= 0 && d->prof.n <= TI_MAX_HARMONICS && (d->prof.n == 0 || d->prof.dom > 0.0);
+    return d->prof.n >= 0 && d->prof.n <= TI_MAX_HARMONICS && (d->prof.n == 0 || d->prof.dom > 0.0) &&
+           d->prof.ds >= 0.0 && isfinite(d->prof.ds);
 }

@@ -2,7 +2,7 @@
 <!-- The interface of the Track FMU (fmu_src/track): spectra and coefficients of issue 4, wavelengths
      3-150 m by default (EN 13848-1 ranges D1-D3).
      Written by fmu_src/tools/gen_partner_md.py: edit the script, not this file. -->
-<fmiModelDescription fmiVersion="2.0" modelName="Track" guid="{47ce65b5-2b24-4356-aad1-519ea9a1edd0}"
+<fmiModelDescription fmiVersion="2.0" modelName="Track" guid="{3d8ee105-7559-4c08-a52e-6684e4ebf97d}"
   description="Track irregularities (alignment, level, cross-level) from the German high-speed track spectra as a reproducible sum of harmonics, seen by the four wheelsets of one vehicle"
   author="railfmu developers" version="0.1.0" license="MIT" generationTool="railfmu" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Track" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false">
@@ -54,133 +54,135 @@
     <!-- 7 --><ScalarVariable name="b" valueReference="6" causality="parameter" variability="fixed" description="half the rail gauge, in the cross-level spectrum">
       <Real declaredType="Length" start="0.75" min="0.0"/>
     </ScalarVariable>
-    <!-- 8 --><ScalarVariable name="v" valueReference="7" causality="parameter" variability="tunable" description="speed of the wheelsets along the track: positions are advanced at v over a step, rail rates are v times the slope">
+    <!-- 8 --><ScalarVariable name="samplesPerLambda" valueReference="7" causality="parameter" variability="fixed" description="grid points per lambdaMin on which the outputs are interpolated (cubic Hermite on exact values and slopes); 0: the exact sum at every position (slower)">
+      <Integer start="32" min="0" max="1024"/>
+    </ScalarVariable>
+    <!-- 9 --><ScalarVariable name="v" valueReference="8" causality="parameter" variability="tunable" description="speed of the wheelsets along the track: positions are advanced at v over a step, rail rates are v times the slope">
       <Real declaredType="Velocity" start="69.44444444444444" min="-200.0" max="200.0"/>
     </ScalarVariable>
-    <!-- 9 --><ScalarVariable name="wheelset[1].x" valueReference="8" causality="input" variability="continuous" description="position of wheelset 1 along the track">
+    <!-- 10 --><ScalarVariable name="wheelset[1].x" valueReference="9" causality="input" variability="continuous" description="position of wheelset 1 along the track">
       <Real declaredType="Length" start="0.0"/>
     </ScalarVariable>
-    <!-- 10 --><ScalarVariable name="wheelset[1].base.y" valueReference="9" causality="input" variability="continuous" description="lateral rail position of the supporting structure under wheelset 1 (e.g. a bridge), added">
+    <!-- 11 --><ScalarVariable name="wheelset[1].base.y" valueReference="10" causality="input" variability="continuous" description="lateral rail position of the supporting structure under wheelset 1 (e.g. a bridge), added">
       <Real declaredType="Length" start="0.0"/>
     </ScalarVariable>
-    <!-- 11 --><ScalarVariable name="wheelset[1].base.z" valueReference="10" causality="input" variability="continuous" description="vertical rail position (down) of the supporting structure under wheelset 1, added">
+    <!-- 12 --><ScalarVariable name="wheelset[1].base.z" valueReference="11" causality="input" variability="continuous" description="vertical rail position (down) of the supporting structure under wheelset 1, added">
       <Real declaredType="Length" start="0.0"/>
     </ScalarVariable>
-    <!-- 12 --><ScalarVariable name="wheelset[1].base.vy" valueReference="11" causality="input" variability="continuous" description="rate of wheelset[1].base.y, added">
+    <!-- 13 --><ScalarVariable name="wheelset[1].base.vy" valueReference="12" causality="input" variability="continuous" description="rate of wheelset[1].base.y, added">
       <Real declaredType="Velocity" start="0.0"/>
     </ScalarVariable>
-    <!-- 13 --><ScalarVariable name="wheelset[1].base.vz" valueReference="12" causality="input" variability="continuous" description="rate of wheelset[1].base.z, added">
+    <!-- 14 --><ScalarVariable name="wheelset[1].base.vz" valueReference="13" causality="input" variability="continuous" description="rate of wheelset[1].base.z, added">
       <Real declaredType="Velocity" start="0.0"/>
     </ScalarVariable>
-    <!-- 14 --><ScalarVariable name="wheelset[2].x" valueReference="13" causality="input" variability="continuous" description="position of wheelset 2 along the track">
+    <!-- 15 --><ScalarVariable name="wheelset[2].x" valueReference="14" causality="input" variability="continuous" description="position of wheelset 2 along the track">
       <Real declaredType="Length" start="0.0"/>
     </ScalarVariable>
-    <!-- 15 --><ScalarVariable name="wheelset[2].base.y" valueReference="14" causality="input" variability="continuous" description="lateral rail position of the supporting structure under wheelset 2 (e.g. a bridge), added">
+    <!-- 16 --><ScalarVariable name="wheelset[2].base.y" valueReference="15" causality="input" variability="continuous" description="lateral rail position of the supporting structure under wheelset 2 (e.g. a bridge), added">
       <Real declaredType="Length" start="0.0"/>
     </ScalarVariable>
-    <!-- 16 --><ScalarVariable name="wheelset[2].base.z" valueReference="15" causality="input" variability="continuous" description="vertical rail position (down) of the supporting structure under wheelset 2, added">
+    <!-- 17 --><ScalarVariable name="wheelset[2].base.z" valueReference="16" causality="input" variability="continuous" description="vertical rail position (down) of the supporting structure under wheelset 2, added">
       <Real declaredType="Length" start="0.0"/>
     </ScalarVariable>
-    <!-- 17 --><ScalarVariable name="wheelset[2].base.vy" valueReference="16" causality="input" variability="continuous" description="rate of wheelset[2].base.y, added">
+    <!-- 18 --><ScalarVariable name="wheelset[2].base.vy" valueReference="17" causality="input" variability="continuous" description="rate of wheelset[2].base.y, added">
       <Real declaredType="Velocity" start="0.0"/>
     </ScalarVariable>
-    <!-- 18 --><ScalarVariable name="wheelset[2].base.vz" valueReference="17" causality="input" variability="continuous" description="rate of wheelset[2].base.z, added">
+    <!-- 19 --><ScalarVariable name="wheelset[2].base.vz" valueReference="18" causality="input" variability="continuous" description="rate of wheelset[2].base.z, added">
       <Real declaredType="Velocity" start="0.0"/>
     </ScalarVariable>
-    <!-- 19 --><ScalarVariable name="wheelset[3].x" valueReference="18" causality="input" variability="continuous" description="position of wheelset 3 along the track">
+    <!-- 20 --><ScalarVariable name="wheelset[3].x" valueReference="19" causality="input" variability="continuous" description="position of wheelset 3 along the track">
       <Real declaredType="Length" start="0.0"/>
     </ScalarVariable>
-    <!-- 20 --><ScalarVariable name="wheelset[3].base.y" valueReference="19" causality="input" variability="continuous" description="lateral rail position of the supporting structure under wheelset 3 (e.g. a bridge), added">
+    <!-- 21 --><ScalarVariable name="wheelset[3].base.y" valueReference="20" causality="input" variability="continuous" description="lateral rail position of the supporting structure under wheelset 3 (e.g. a bridge), added">
       <Real declaredType="Length" start="0.0"/>
     </ScalarVariable>
-    <!-- 21 --><ScalarVariable name="wheelset[3].base.z" valueReference="20" causality="input" variability="continuous" description="vertical rail position (down) of the supporting structure under wheelset 3, added">
+    <!-- 22 --><ScalarVariable name="wheelset[3].base.z" valueReference="21" causality="input" variability="continuous" description="vertical rail position (down) of the supporting structure under wheelset 3, added">
       <Real declaredType="Length" start="0.0"/>
     </ScalarVariable>
-    <!-- 22 --><ScalarVariable name="wheelset[3].base.vy" valueReference="21" causality="input" variability="continuous" description="rate of wheelset[3].base.y, added">
+    <!-- 23 --><ScalarVariable name="wheelset[3].base.vy" valueReference="22" causality="input" variability="continuous" description="rate of wheelset[3].base.y, added">
       <Real declaredType="Velocity" start="0.0"/>
     </ScalarVariable>
-    <!-- 23 --><ScalarVariable name="wheelset[3].base.vz" valueReference="22" causality="input" variability="continuous" description="rate of wheelset[3].base.z, added">
+    <!-- 24 --><ScalarVariable name="wheelset[3].base.vz" valueReference="23" causality="input" variability="continuous" description="rate of wheelset[3].base.z, added">
       <Real declaredType="Velocity" start="0.0"/>
     </ScalarVariable>
-    <!-- 24 --><ScalarVariable name="wheelset[4].x" valueReference="23" causality="input" variability="continuous" description="position of wheelset 4 along the track">
+    <!-- 25 --><ScalarVariable name="wheelset[4].x" valueReference="24" causality="input" variability="continuous" description="position of wheelset 4 along the track">
       <Real declaredType="Length" start="0.0"/>
     </ScalarVariable>
-    <!-- 25 --><ScalarVariable name="wheelset[4].base.y" valueReference="24" causality="input" variability="continuous" description="lateral rail position of the supporting structure under wheelset 4 (e.g. a bridge), added">
+    <!-- 26 --><ScalarVariable name="wheelset[4].base.y" valueReference="25" causality="input" variability="continuous" description="lateral rail position of the supporting structure under wheelset 4 (e.g. a bridge), added">
       <Real declaredType="Length" start="0.0"/>
     </ScalarVariable>
-    <!-- 26 --><ScalarVariable name="wheelset[4].base.z" valueReference="25" causality="input" variability="continuous" description="vertical rail position (down) of the supporting structure under wheelset 4, added">
+    <!-- 27 --><ScalarVariable name="wheelset[4].base.z" valueReference="26" causality="input" variability="continuous" description="vertical rail position (down) of the supporting structure under wheelset 4, added">
       <Real declaredType="Length" start="0.0"/>
     </ScalarVariable>
-    <!-- 27 --><ScalarVariable name="wheelset[4].base.vy" valueReference="26" causality="input" variability="continuous" description="rate of wheelset[4].base.y, added">
+    <!-- 28 --><ScalarVariable name="wheelset[4].base.vy" valueReference="27" causality="input" variability="continuous" description="rate of wheelset[4].base.y, added">
       <Real declaredType="Velocity" start="0.0"/>
     </ScalarVariable>
-    <!-- 28 --><ScalarVariable name="wheelset[4].base.vz" valueReference="27" causality="input" variability="continuous" description="rate of wheelset[4].base.z, added">
+    <!-- 29 --><ScalarVariable name="wheelset[4].base.vz" valueReference="28" causality="input" variability="continuous" description="rate of wheelset[4].base.z, added">
       <Real declaredType="Velocity" start="0.0"/>
     </ScalarVariable>
-    <!-- 29 --><ScalarVariable name="wheelset[1].rail.y" valueReference="28" causality="output" variability="continuous" description="lateral rail position under wheelset 1: base + alignment irregularity">
+    <!-- 30 --><ScalarVariable name="wheelset[1].rail.y" valueReference="29" causality="output" variability="continuous" description="lateral rail position under wheelset 1: base + alignment irregularity">
       <Real declaredType="Length"/>
     </ScalarVariable>
-    <!-- 30 --><ScalarVariable name="wheelset[1].rail.z" valueReference="29" causality="output" variability="continuous" description="vertical rail position (down positive) under wheelset 1: base + level irregularity">
+    <!-- 31 --><ScalarVariable name="wheelset[1].rail.z" valueReference="30" causality="output" variability="continuous" description="vertical rail position (down positive) under wheelset 1: base + level irregularity">
       <Real declaredType="Length"/>
     </ScalarVariable>
-    <!-- 31 --><ScalarVariable name="wheelset[1].rail.vy" valueReference="30" causality="output" variability="continuous" description="rate of wheelset[1].rail.y">
+    <!-- 32 --><ScalarVariable name="wheelset[1].rail.vy" valueReference="31" causality="output" variability="continuous" description="rate of wheelset[1].rail.y">
       <Real declaredType="Velocity"/>
     </ScalarVariable>
-    <!-- 32 --><ScalarVariable name="wheelset[1].rail.vz" valueReference="31" causality="output" variability="continuous" description="rate of wheelset[1].rail.z">
+    <!-- 33 --><ScalarVariable name="wheelset[1].rail.vz" valueReference="32" causality="output" variability="continuous" description="rate of wheelset[1].rail.z">
       <Real declaredType="Velocity"/>
     </ScalarVariable>
-    <!-- 33 --><ScalarVariable name="wheelset[1].crossLevel" valueReference="32" causality="output" variability="continuous" description="cross-level irregularity under wheelset 1 as the spectrum defines it (rad); not an input of RailVehicle, whose wheelsets have no roll">
+    <!-- 34 --><ScalarVariable name="wheelset[1].crossLevel" valueReference="33" causality="output" variability="continuous" description="cross-level irregularity under wheelset 1 as the spectrum defines it (rad); not an input of RailVehicle, whose wheelsets have no roll">
       <Real declaredType="Angle"/>
     </ScalarVariable>
-    <!-- 34 --><ScalarVariable name="wheelset[2].rail.y" valueReference="33" causality="output" variability="continuous" description="lateral rail position under wheelset 2: base + alignment irregularity">
+    <!-- 35 --><ScalarVariable name="wheelset[2].rail.y" valueReference="34" causality="output" variability="continuous" description="lateral rail position under wheelset 2: base + alignment irregularity">
       <Real declaredType="Length"/>
     </ScalarVariable>
-    <!-- 35 --><ScalarVariable name="wheelset[2].rail.z" valueReference="34" causality="output" variability="continuous" description="vertical rail position (down positive) under wheelset 2: base + level irregularity">
+    <!-- 36 --><ScalarVariable name="wheelset[2].rail.z" valueReference="35" causality="output" variability="continuous" description="vertical rail position (down positive) under wheelset 2: base + level irregularity">
       <Real declaredType="Length"/>
     </ScalarVariable>
-    <!-- 36 --><ScalarVariable name="wheelset[2].rail.vy" valueReference="35" causality="output" variability="continuous" description="rate of wheelset[2].rail.y">
+    <!-- 37 --><ScalarVariable name="wheelset[2].rail.vy" valueReference="36" causality="output" variability="continuous" description="rate of wheelset[2].rail.y">
       <Real declaredType="Velocity"/>
     </ScalarVariable>
-    <!-- 37 --><ScalarVariable name="wheelset[2].rail.vz" valueReference="36" causality="output" variability="continuous" description="rate of wheelset[2].rail.z">
+    <!-- 38 --><ScalarVariable name="wheelset[2].rail.vz" valueReference="37" causality="output" variability="continuous" description="rate of wheelset[2].rail.z">
       <Real declaredType="Velocity"/>
     </ScalarVariable>
-    <!-- 38 --><ScalarVariable name="wheelset[2].crossLevel" valueReference="37" causality="output" variability="continuous" description="cross-level irregularity under wheelset 2 as the spectrum defines it (rad); not an input of RailVehicle, whose wheelsets have no roll">
+    <!-- 39 --><ScalarVariable name="wheelset[2].crossLevel" valueReference="38" causality="output" variability="continuous" description="cross-level irregularity under wheelset 2 as the spectrum defines it (rad); not an input of RailVehicle, whose wheelsets have no roll">
       <Real declaredType="Angle"/>
     </ScalarVariable>
-    <!-- 39 --><ScalarVariable name="wheelset[3].rail.y" valueReference="38" causality="output" variability="continuous" description="lateral rail position under wheelset 3: base + alignment irregularity">
+    <!-- 40 --><ScalarVariable name="wheelset[3].rail.y" valueReference="39" causality="output" variability="continuous" description="lateral rail position under wheelset 3: base + alignment irregularity">
       <Real declaredType="Length"/>
     </ScalarVariable>
-    <!-- 40 --><ScalarVariable name="wheelset[3].rail.z" valueReference="39" causality="output" variability="continuous" description="vertical rail position (down positive) under wheelset 3: base + level irregularity">
+    <!-- 41 --><ScalarVariable name="wheelset[3].rail.z" valueReference="40" causality="output" variability="continuous" description="vertical rail position (down positive) under wheelset 3: base + level irregularity">
       <Real declaredType="Length"/>
     </ScalarVariable>
-    <!-- 41 --><ScalarVariable name="wheelset[3].rail.vy" valueReference="40" causality="output" variability="continuous" description="rate of wheelset[3].rail.y">
+    <!-- 42 --><ScalarVariable name="wheelset[3].rail.vy" valueReference="41" causality="output" variability="continuous" description="rate of wheelset[3].rail.y">
       <Real declaredType="Velocity"/>
     </ScalarVariable>
-    <!-- 42 --><ScalarVariable name="wheelset[3].rail.vz" valueReference="41" causality="output" variability="continuous" description="rate of wheelset[3].rail.z">
+    <!-- 43 --><ScalarVariable name="wheelset[3].rail.vz" valueReference="42" causality="output" variability="continuous" description="rate of wheelset[3].rail.z">
       <Real declaredType="Velocity"/>
     </ScalarVariable>
-    <!-- 43 --><ScalarVariable name="wheelset[3].crossLevel" valueReference="42" causality="output" variability="continuous" description="cross-level irregularity under wheelset 3 as the spectrum defines it (rad); not an input of RailVehicle, whose wheelsets have no roll">
+    <!-- 44 --><ScalarVariable name="wheelset[3].crossLevel" valueReference="43" causality="output" variability="continuous" description="cross-level irregularity under wheelset 3 as the spectrum defines it (rad); not an input of RailVehicle, whose wheelsets have no roll">
       <Real declaredType="Angle"/>
     </ScalarVariable>
-    <!-- 44 --><ScalarVariable name="wheelset[4].rail.y" valueReference="43" causality="output" variability="continuous" description="lateral rail position under wheelset 4: base + alignment irregularity">
+    <!-- 45 --><ScalarVariable name="wheelset[4].rail.y" valueReference="44" causality="output" variability="continuous" description="lateral rail position under wheelset 4: base + alignment irregularity">
       <Real declaredType="Length"/>
     </ScalarVariable>
-    <!-- 45 --><ScalarVariable name="wheelset[4].rail.z" valueReference="44" causality="output" variability="continuous" description="vertical rail position (down positive) under wheelset 4: base + level irregularity">
+    <!-- 46 --><ScalarVariable name="wheelset[4].rail.z" valueReference="45" causality="output" variability="continuous" description="vertical rail position (down positive) under wheelset 4: base + level irregularity">
       <Real declaredType="Length"/>
     </ScalarVariable>
-    <!-- 46 --><ScalarVariable name="wheelset[4].rail.vy" valueReference="45" causality="output" variability="continuous" description="rate of wheelset[4].rail.y">
+    <!-- 47 --><ScalarVariable name="wheelset[4].rail.vy" valueReference="46" causality="output" variability="continuous" description="rate of wheelset[4].rail.y">
       <Real declaredType="Velocity"/>
     </ScalarVariable>
-    <!-- 47 --><ScalarVariable name="wheelset[4].rail.vz" valueReference="46" causality="output" variability="continuous" description="rate of wheelset[4].rail.z">
+    <!-- 48 --><ScalarVariable name="wheelset[4].rail.vz" valueReference="47" causality="output" variability="continuous" description="rate of wheelset[4].rail.z">
       <Real declaredType="Velocity"/>
     </ScalarVariable>
-    <!-- 48 --><ScalarVariable name="wheelset[4].crossLevel" valueReference="47" causality="output" variability="continuous" description="cross-level irregularity under wheelset 4 as the spectrum defines it (rad); not an input of RailVehicle, whose wheelsets have no roll">
+    <!-- 49 --><ScalarVariable name="wheelset[4].crossLevel" valueReference="48" causality="output" variability="continuous" description="cross-level irregularity under wheelset 4 as the spectrum defines it (rad); not an input of RailVehicle, whose wheelsets have no roll">
       <Real declaredType="Angle"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="29"/>
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
@@ -200,9 +202,9 @@
       <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
+      <Unknown index="49"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="29"/>
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
@@ -222,6 +224,7 @@
       <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
+      <Unknown index="49"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -36,12 +36,15 @@ double ti_uniform(uint64_t seed, uint64_t stream, uint64_t index)
     return (double)(z >> 11) * (1.0 / 9007199254740992.0); /* 53 bits */
 }
 
-int ti_init(ti_profile *t, int level, uint64_t seed, double lambda_min, double lambda_max, int n, double b)
+int ti_init(ti_profile *t, int level, uint64_t seed, double lambda_min, double lambda_max, int n, double b,
+            int per_lambda)
 {
     if (level < TI_NONE || level > TI_HIGH || !(lambda_min > 0.0) || !(lambda_max > lambda_min) || n < 1 ||
-        n > TI_MAX_HARMONICS || !(b > 0.0))
+        n > TI_MAX_HARMONICS || !(b > 0.0) || per_lambda < 0 || per_lambda > 1024)
         return -1;
     memset(t, 0, sizeof *t);
+    for (int c = 0; c < TI_CACHE; c++) t->key[c] = INT64_MIN;
+    t->ds = per_lambda > 0 ? lambda_min / per_lambda : 0.0;
     if (level == TI_NONE) return 0;
     const double om_min = 2.0 * M_PI / lambda_max, om_max = 2.0 * M_PI / lambda_min;
     t->n = n;
@@ -85,6 +88,40 @@ void ti_eval(const ti_profile *t, double s, double r[TI_NPROF], double drds[TI_N
     for (int p = 0; p < TI_NPROF; p++) {
         r[p] = acc[p];
         drds[p] = dacc[p];
+    }
+}
+
+/* the exact values and slopes at grid point i, through the cache */
+static const double *grid_point(ti_profile *t, int64_t i, const double **slope)
+{
+    const int c = (int)(((i % TI_CACHE) + TI_CACHE) % TI_CACHE);
+    if (t->key[c] != i) {
+        ti_eval(t, (double)i * t->ds, t->cr[c], t->cd[c]);
+        t->key[c] = i;
+    }
+    *slope = t->cd[c];
+    return t->cr[c];
+}
+
+void ti_sample(ti_profile *t, double s, double r[TI_NPROF], double drds[TI_NPROF])
+{
+    const double x = t->ds > 0.0 ? s / t->ds : 0.0, fl = floor(x);
+    if (t->n == 0 || !(t->ds > 0.0) || !(fabs(fl) < 1e15)) { /* no grid, or beyond any sane one */
+        ti_eval(t, s, r, drds);
+        return;
+    }
+    const int64_t i = (int64_t)fl;
+    const double u = x - fl, ds = t->ds;
+    const double *d0, *d1;
+    const double *r0 = grid_point(t, i, &d0), *r1 = grid_point(t, i + 1, &d1);
+    /* cubic Hermite basis on [0, 1] and its derivatives */
+    const double h00 = (1.0 + 2.0 * u) * (1.0 - u) * (1.0 - u), h10 = u * (1.0 - u) * (1.0 - u);
+    const double h01 = u * u * (3.0 - 2.0 * u), h11 = u * u * (u - 1.0);
+    const double g00 = 6.0 * u * (u - 1.0), g10 = (1.0 - u) * (1.0 - 3.0 * u);
+    const double g01 = -g00, g11 = u * (3.0 * u - 2.0);
+    for (int p = 0; p < TI_NPROF; p++) {
+        r[p] = h00 * r0[p] + h10 * ds * d0[p] + h01 * r1[p] + h11 * ds * d1[p];
+        drds[p] = (g00 * r0[p] + g01 * r1[p]) / ds + g10 * d0[p] + g11 * d1[p];
     }
 }
 

@@ -10,7 +10,13 @@
  * A realisation is r(s) = sum_k sqrt(2 S(Omega_k) dOmega) cos(Omega_k s + phi_k) on the uniform
  * grid Omega_k = Omega_min + (k + 1/2) dOmega, k = 0..n-1, with phases phi_k uniform on
  * [0, 2 pi) drawn by a counter-based generator from (seed, profile, k): no generator state, the
- * same seed gives the same track in any instance, thread or order of evaluation. */
+ * same seed gives the same track in any instance, thread or order of evaluation.
+ *
+ * ti_sample, what the FMU calls, interpolates r between grid points s_i = i ds (cubic Hermite on
+ * the exact values and slopes there, ds = lambda_min / samples per shortest wavelength) kept in a
+ * small cache: a grid point costs one full sum, and the four wheelsets of a vehicle pass the same
+ * points, so a step costs a few sums' worth instead of four. The cached values are pure functions
+ * of the grid index, so results do not depend on the order of evaluation either. */
 #ifndef TRACK_IRREG_H
 #define TRACK_IRREG_H
 
@@ -21,11 +27,16 @@
 
 enum { TI_NONE = 0, TI_LOW = 1, TI_HIGH = 2 };
 
+#define TI_CACHE 512 /* grid points kept by ti_sample (direct-mapped by index): 48 m at the defaults */
+
 typedef struct {
     int n;                 /* harmonics per profile (0: no irregularity) */
     double om0, dom;       /* Omega_k = om0 + k dom, rad/m */
     /* a_k cos(phi_k), a_k sin(phi_k) per profile */
     double ac[TI_NPROF][TI_MAX_HARMONICS], as[TI_NPROF][TI_MAX_HARMONICS];
+    double ds;             /* grid spacing of ti_sample, m (0: ti_sample sums exactly) */
+    int64_t key[TI_CACHE]; /* grid index each cache slot holds, INT64_MIN when empty */
+    double cr[TI_CACHE][TI_NPROF], cd[TI_CACHE][TI_NPROF]; /* values and slopes there */
 } ti_profile;
 
 /* One-sided target spectrum of profile p (0..2) for the given disturbance level (TI_LOW,
@@ -35,12 +46,18 @@ double ti_spectrum(int level, int p, double omega, double b);
 /* Uniform on [0, 1) from (seed, stream, index): the splitmix64 finaliser of a counter. */
 double ti_uniform(uint64_t seed, uint64_t stream, uint64_t index);
 
-/* Set up a realisation. Returns 0, or -1 for parameters out of range
- * (level not 0..2, lambda_min <= 0, lambda_max <= lambda_min, n not 1..TI_MAX_HARMONICS, b <= 0). */
-int ti_init(ti_profile *t, int level, uint64_t seed, double lambda_min, double lambda_max, int n, double b);
+/* Set up a realisation; ti_sample interpolates on `per_lambda` grid points per lambda_min (0: it
+ * sums exactly). Returns 0, or -1 for parameters out of range (level not 0..2, lambda_min <= 0,
+ * lambda_max <= lambda_min, n not 1..TI_MAX_HARMONICS, b <= 0, per_lambda not 0..1024). */
+int ti_init(ti_profile *t, int level, uint64_t seed, double lambda_min, double lambda_max, int n, double b,
+            int per_lambda);
 
-/* Values r_p(s) and slopes dr_p/ds of the three profiles at position s (m). */
+/* Values r_p(s) and slopes dr_p/ds of the three profiles at position s (m): the exact sums. */
 void ti_eval(const ti_profile *t, double s, double r[TI_NPROF], double drds[TI_NPROF]);
+
+/* The same, interpolated from the grid (relative error about (2 pi / per_lambda)^4 / 384 in the
+ * shortest wavelength's component, less in the longer ones); updates t's cache. */
+void ti_sample(ti_profile *t, double s, double r[TI_NPROF], double drds[TI_NPROF]);
 
 /* Distance after which every harmonic has advanced by the same phase, 2 pi / dOmega (m);
  * 0 without irregularities. */

@@ -471,12 +471,14 @@ class Master:
 @dataclass
 class TrackSpec:
     """A generated track for the Track FMU: spectrum "low" or "high" disturbance (German
-    high-speed spectra) or "none"; seed of the phases; wavelength band (m) and harmonics."""
+    high-speed spectra) or "none"; seed of the phases; wavelength band (m) and harmonics; the
+    Track FMU's interpolation grid (points per lambda_min; 0: exact sums at every position)."""
     spectrum: str = "low"
     seed: int = 1
     lambda_min: float = 3.0
     lambda_max: float = 150.0
     n_harmonics: int = 2048
+    samples_per_lambda: int = 32      # interpolation grid per lambda_min (0: exact sums, slower)
 
     SPECTRA = {"none": 0, "low": 1, "high": 2}
 
@@ -484,7 +486,8 @@ class TrackSpec:
         if self.spectrum not in self.SPECTRA:
             raise ValueError(f"track spectrum = {self.spectrum!r}: use one of {', '.join(self.SPECTRA)}")
         return {"spectrum": self.SPECTRA[self.spectrum], "seed": self.seed, "lambdaMin": self.lambda_min,
-                "lambdaMax": self.lambda_max, "nHarmonics": self.n_harmonics, "v": speed}
+                "lambdaMax": self.lambda_max, "nHarmonics": self.n_harmonics,
+                "samplesPerLambda": self.samples_per_lambda, "v": speed}
 
     def repeat_length(self) -> float:
         """Distance (m) after which every harmonic has advanced by the same phase: 2 pi / dOmega."""
