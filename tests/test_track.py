@@ -132,6 +132,7 @@ def test_base_inputs_are_added_and_spectrum_none_is_no_irregularity(track_fmu):
     ({"lambdaMin": 0.0}, "lambdaMin = 0 must be > 0"),
     ({"b": 0.0}, "b = 0 must be > 0"),
     ({"samplesPerLambda": 2000}, "samplesPerLambda"),
+    ({"b": 1e-300}, "no finite realisation for spectrum = 1, lambdaMin = 3, lambdaMax = 150, nHarmonics = 2048, b = 1e-300"),
 ])
 def test_bad_parameters_are_refused_with_a_message(track_fmu, values, message):
     log = []

@@ -54,8 +54,10 @@ fmi2Status model_initialize(fmu_instance *in)
     if (check_params(in) != fmi2OK) return fmi2Error;
     if (ti_init(&d->prof, (int)val[VR_spectrum], (uint64_t)val[VR_seed], val[VR_lambdaMin], val[VR_lambdaMax],
                 (int)val[VR_nHarmonics], val[VR_b], (int)val[VR_samplesPerLambda]) != 0) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "spectrum = %g, nHarmonics = %g, samplesPerLambda = %g: out of range",
-                val[VR_spectrum], val[VR_nHarmonics], val[VR_samplesPerLambda]);
+        fmu_log(in, fmi2Error, FMU_LOG_ERROR,
+                "no finite realisation for spectrum = %g, lambdaMin = %g, lambdaMax = %g, nHarmonics = %g, b = %g, "
+                "samplesPerLambda = %g", val[VR_spectrum], val[VR_lambdaMin], val[VR_lambdaMax], val[VR_nHarmonics],
+                val[VR_b], val[VR_samplesPerLambda]);
         return fmi2Error;
     }
     d->v = val[VR_v];

@@ -54,6 +54,7 @@ int ti_init(ti_profile *t, int level, uint64_t seed, double lambda_min, double l
         for (int k = 0; k < n; k++) {
             const double om = t->om0 + k * t->dom;
             const double a = sqrt(2.0 * ti_spectrum(level, p, om, b) * t->dom); /* one-sided S */
+            if (!isfinite(a)) return -1; /* e.g. a tiny b: the cross-level spectrum divides by b^2 */
             const double phi = 2.0 * M_PI * ti_uniform(seed, (uint64_t)p, (uint64_t)k);
             t->ac[p][k] = a * cos(phi);
             t->as[p][k] = a * sin(phi);

@@ -48,7 +48,8 @@ double ti_uniform(uint64_t seed, uint64_t stream, uint64_t index);
 
 /* Set up a realisation; ti_sample interpolates on `per_lambda` grid points per lambda_min (0: it
  * sums exactly). Returns 0, or -1 for parameters out of range (level not 0..2, lambda_min <= 0,
- * lambda_max <= lambda_min, n not 1..TI_MAX_HARMONICS, b <= 0, per_lambda not 0..1024). */
+ * lambda_max <= lambda_min, n not 1..TI_MAX_HARMONICS, b <= 0, per_lambda not 0..1024) or for an
+ * amplitude that is not finite. */
 int ti_init(ti_profile *t, int level, uint64_t seed, double lambda_min, double lambda_max, int n, double b,
             int per_lambda);
 
