@@ -119,3 +119,26 @@ def body_accelerations(res: np.ndarray, a: float = 8.75) -> dict[str, np.ndarray
         out[f"lateral_{label}"] = res["qdd[19]"] + x * res["qdd[23]"]
         out[f"vertical_{label}"] = res["qdd[20]"] - x * res["qdd[22]"]
     return out
+
+
+def track_summary(res, settle: float, a: float) -> dict:
+    """Ride and safety of each car body of a co-simulation result (railfmu.cosim.CosimResult)
+    after `settle` s: Sperling Wz lateral and vertical (centre and over the trucks at x = +-a, m),
+    the largest Y/Q and its 2 m sliding mean, the largest body accelerations (m/s^2)."""
+    out = []
+    v = res.info["speed"]
+    for k, veh in enumerate(res.vehicles):
+        m = veh["time"] >= veh["time"][0] + settle
+        if m.sum() < 64:
+            raise ValueError(f"settle = {settle} s (--settle) leaves {m.sum()} samples: lengthen the run (--duration)")
+        acc = body_accelerations(veh[m], a)
+        wz = {key: sperling_wz(veh["time"][m], x, key.split("_")[0]) for key, x in acc.items()}
+        yq = max(float(np.max(r)) for j in range(1, 5) for r in y_over_q(veh[m], j))
+        yq2 = max(float(np.max(sliding_mean(veh["time"][m], r, 2.0 / v))) for j in range(1, 5)
+                  for r in y_over_q(veh[m], j)) if v > 0 else float("nan")
+        out.append(dict(vehicle=k + 1, Wz_lateral=max(wz[f"lateral_{p}"] for p in ("centre", "truck1", "truck2")),
+                        Wz_vertical=max(wz[f"vertical_{p}"] for p in ("centre", "truck1", "truck2")), Wz=wz,
+                        max_YQ=yq, max_YQ_2m_mean=yq2,
+                        max_abs_body_lateral_acc=float(np.max(np.abs(acc["lateral_centre"]))),
+                        max_abs_body_vertical_acc=float(np.max(np.abs(acc["vertical_centre"])))))
+    return dict(vehicles=out, settle_s=settle)

@@ -220,27 +220,6 @@ def _vehicle_record() -> list[str]:
 
 # ---------------------------------------------------------------------------------- track ----
 
-def track_summary(res, settle: float, a: float) -> dict:
-    """Sperling Wz of each car body (centre and over the trucks) after `settle` s, Y/Q, loads."""
-    out = []
-    v = res.info["speed"]
-    for k, veh in enumerate(res.vehicles):
-        m = veh["time"] >= veh["time"][0] + settle
-        if m.sum() < 64:
-            raise ValueError(f"--settle {settle} s leaves {m.sum()} samples: lengthen --duration")
-        acc = A.body_accelerations(veh[m], a)
-        wz = {key: A.sperling_wz(veh["time"][m], x, key.split("_")[0]) for key, x in acc.items()}
-        yq = max(float(np.max(r)) for j in range(1, 5) for r in A.y_over_q(veh[m], j))
-        yq2 = max(float(np.max(A.sliding_mean(veh["time"][m], r, 2.0 / v))) for j in range(1, 5)
-                  for r in A.y_over_q(veh[m], j)) if v > 0 else float("nan")
-        out.append(dict(vehicle=k + 1, Wz_lateral=max(wz[f"lateral_{p}"] for p in ("centre", "truck1", "truck2")),
-                        Wz_vertical=max(wz[f"vertical_{p}"] for p in ("centre", "truck1", "truck2")), Wz=wz,
-                        max_YQ=yq, max_YQ_2m_mean=yq2,
-                        max_abs_body_lateral_acc=float(np.max(np.abs(acc["lateral_centre"]))),
-                        max_abs_body_vertical_acc=float(np.max(np.abs(acc["vertical_centre"])))))
-    return dict(vehicles=out, settle_s=settle)
-
-
 def cmd_track(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -254,7 +233,7 @@ def cmd_track(args: argparse.Namespace) -> int:
                    method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv, progress=args.progress)
     off = wheelset_offsets(vsv)
     a = float(off[0] + off[1]) / 2           # truck-centre distance from the body centre
-    sm = track_summary(r, args.settle, a)
+    sm = A.track_summary(r, args.settle, a)
     sm.update(speed_kmh=args.speed, duration_s=args.duration, H_s=args.H, method=args.method,
               track=(args.profile or f"{args.track} disturbance, seed {args.seed}"),
               sperling_note="weighting B(f) of shared/REFERENCES.md, marked 'verify' there")

@@ -74,7 +74,7 @@ _METRICS = [
 ]
 
 
-#: extra columns of a sweep on irregular track, over the window (railfmu.cosim_cli.track_summary)
+#: extra columns of a sweep on irregular track, over the window (railfmu.assessment.track_summary)
 _TRACK_METRICS = [
     ("Wz_lateral", float),          # Sperling ride index, body lateral: worst of centre and over the trucks
     ("Wz_vertical", float),         # the same, vertical
@@ -304,7 +304,7 @@ def _track_run(case: Mapping, settings: Mapping, path: Path) -> tuple[np.ndarray
     same directory. Returns the vehicle's outputs (sampled every output_interval) and the ride
     and safety figures of the window."""
     from .cosim import TrackSpec, cosimulate, wheelset_offsets
-    from .cosim_cli import track_summary
+    from .assessment import track_summary
     H, dt = settings["H"], settings["output_interval"]
     r = cosimulate(1, case["speed_kmh"], settings["duration"], track=TrackSpec(spectrum=settings["track"], seed=case["seed"]),
                    H=H, vehicle_start_values=case["params"], record_every=int(round(dt / H)), fmu_dir=path.parent)
