@@ -51,7 +51,7 @@ typedef struct {
     double a0, a1, a2;            /* Newmark's 4/h^2, 2/h, 4/h for that h (no division per step) */
     double Bd[NM_MAX_N];          /* diagonal of B */
     double C[NM_MAX_N * NM_MAX_N], K[NM_MAX_N * NM_MAX_N]; /* dense, row-major: for nm_set_step */
-    nm_csr Cs;                    /* C without its zeros, for the right-hand side */
+    nm_csr Cs;                    /* C without its zeros (or on the kernel's pattern), for the right-hand side */
     nm_csr L, Lt;                 /* K* = L L^T: strictly lower part of L, and L^T, by rows */
     int kernel;                   /* 1: Cs, L, Lt and G have the generated kernel's pattern
                                    * (nm_kernel.h) and nm_step runs it instead of its loops */
