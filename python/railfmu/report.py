@@ -27,7 +27,7 @@ from .analyses.continuation import Kick, NonlinearCritical, branch_job, branch_s
 from .analyses.linear import LinearCritical, ModeGrowth, damping_curve, linear_critical_speed, mode_growth, track_mode
 from .analyses.metrics import EN_BAND_HZ, EN_STEP_M, EN_WINDOW_M, HUNTING_FRACTION, HUNTING_TAIL
 from .analyses.sweep import make_cases, sweep
-from .analyses.sweep_table import META_NAME, fmu_digest, write_table
+from .analyses.sweep_table import CSV_NAME, META_NAME, fmu_digest, read_rows, write_table
 from .core import __version__
 from .core.fmu import model_parameter, read_interface, resolve
 from .core.fmu import start_values as model_start_values
@@ -50,6 +50,12 @@ CONCLUSIONS = {
 #: tolerances of the comparison (documented in the table): frequency within 10 % of 2.2 Hz and a
 #: spread (max - min) below 10 % of the mean over the unstable speeds; "small" body motion below 2 d
 FREQ_PAPER_HZ = 2.2
+#: below this amplitude (m, max |q1| or max |u_j| of the window) a frequency is printed as "-": a
+#: motion of under a nanometre is far below any rail irregularity, and its zero crossings and
+#: spectral peak come from round-off and the smoothed Coulomb zone, not from snaking
+FREQUENCY_FLOOR = 1e-9
+#: the paper's run lengths per speed (s): "a time interval lasting 1-3 minutes" (section 5)
+PAPER_RUN_S = (60.0, 180.0)
 FREQ_TOL = 0.10
 BODY_LIMIT_D = 2.0
 
@@ -158,17 +164,42 @@ def conclusions(rows: np.ndarray, v_linear_kmh: float | None, clearance: float) 
 # figures
 
 
+def split_refinement(branch: np.ndarray, coarse_speeds: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
+    """A continuation branch's rows split into those on its coarse speed grid and those of the
+    boundary refinement (continued from a saved state, not from the coarse row before them), each
+    sorted by speed, so that a figure draws them as two series and never joins one to the other."""
+    on = np.array([np.any(np.isclose(v, np.asarray(coarse_speeds, float), rtol=0.0, atol=1e-6))
+                   for v in branch["speed_kmh"]], bool)
+    coarse, fine = branch[on], branch[~on]
+    return (coarse[np.argsort(coarse["speed_kmh"], kind="stable")], fine[np.argsort(fine["speed_kmh"], kind="stable")])
+
+
 def figure_bifurcation(path: Path, sweep_rows: np.ndarray, down: np.ndarray, up: np.ndarray,
-                       down_check: np.ndarray | None, v_linear: float, clearance: float) -> Path:
-    """max |q1| (and max over the wheelsets of |u_j|) against speed: sweep and both branches."""
+                       down_check: np.ndarray | None, v_linear: float, clearance: float,
+                       down_speeds: Sequence[float] | None = None, up_speeds: Sequence[float] | None = None) -> Path:
+    """max |q1| (and max over the wheelsets of |u_j|) against speed: sweep and both branches, the
+    coarse speeds of each branch (down_speeds, up_speeds, km/h; None: every row is coarse) as
+    lines and its refinement as separate markers."""
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(9, 5.5))
-    ax.plot(down["speed_kmh"], down["max_abs_q1_mm"], "-v", color="C3", ms=4, label="continuation down: max |q1|")
-    ax.plot(down["speed_kmh"], down["max_abs_u_mm"], "--", color="C3", lw=1, label="continuation down: max |u_j|, any wheelset")
+    dc, df = split_refinement(down, down["speed_kmh"] if down_speeds is None else down_speeds)
+    uc, uf = split_refinement(up, up["speed_kmh"] if up_speeds is None else up_speeds)
+    ax.plot(dc["speed_kmh"], dc["max_abs_q1_mm"], "-v", color="C3", ms=4, label="continuation down: max |q1|")
+    ax.plot(dc["speed_kmh"], dc["max_abs_u_mm"], "--", color="C3", lw=1, label="continuation down: max |u_j|, any wheelset")
+    if len(df):
+        ax.plot(df["speed_kmh"], df["max_abs_q1_mm"], "v", mfc="none", color="C3", ms=6,
+                label="continuation down, boundary refined: max |q1|")
     if down_check is not None:
-        ax.plot(down_check["speed_kmh"], down_check["max_abs_u_mm"], ":", color="C1", lw=1.2,
+        cc, cf = split_refinement(down_check, down_check["speed_kmh"] if down_speeds is None else down_speeds)
+        ax.plot(cc["speed_kmh"], cc["max_abs_u_mm"], ":", color="C1", lw=1.2,
                 label="continuation down, twice the dwell: max |u_j|")
-    ax.plot(up["speed_kmh"], up["max_abs_q1_mm"], "-^", color="C0", ms=4, label="continuation up: max |q1|")
+        if len(cf):
+            ax.plot(cf["speed_kmh"], cf["max_abs_u_mm"], "x", color="C1", ms=5,
+                    label="continuation down, twice the dwell, refined: max |u_j|")
+    ax.plot(uc["speed_kmh"], uc["max_abs_q1_mm"], "-^", color="C0", ms=4, label="continuation up: max |q1|")
+    if len(uf):
+        ax.plot(uf["speed_kmh"], np.maximum(uf["max_abs_q1_mm"], 1e-7), "^", mfc="none", color="C0", ms=6,
+                label="continuation up, boundary refined: max |q1|")
     colors = {"stable": "C2", "periodic": "C4", "irregular": "k"}
     for m, c in colors.items():
         sel = sweep_rows["motion"] == m
@@ -200,9 +231,11 @@ def figure_frequency(path: Path, sweep_rows: np.ndarray, down: np.ndarray, up: n
     h = sweep_rows["hunting"]
     a1.plot(sweep_rows["speed_kmh"][h], sweep_rows["crossing_frequency_hz"][h], "ko", ms=6,
             label="sweep, hunting: q1 zero crossings")
-    a1.plot(sweep_rows["speed_kmh"][~h], sweep_rows["crossing_frequency_hz"][~h], "o", mfc="none", mec="C2", ms=6,
-            label="sweep, decaying: q1 zero crossings")
-    a1.plot(sweep_rows["speed_kmh"], sweep_rows["frequency_hz"], "x", color="C4", ms=6, label="sweep: spectral peak of q1")
+    big = sweep_rows["max_abs_q1_mm"] >= FREQUENCY_FLOOR * 1e3      # below it there is no frequency to draw
+    a1.plot(sweep_rows["speed_kmh"][~h & big], sweep_rows["crossing_frequency_hz"][~h & big], "o", mfc="none", mec="C2",
+            ms=6, label="sweep, decaying: q1 zero crossings")
+    a1.plot(sweep_rows["speed_kmh"][big], sweep_rows["frequency_hz"][big], "x", color="C4", ms=6,
+            label="sweep: spectral peak of q1")
     dh = down["hunting"]
     a1.plot(down["speed_kmh"][dh], down["frequency_u_hz"][dh], "v", color="C3", ms=4,
             label="continuation down: largest wheelset")
@@ -296,6 +329,50 @@ def _f(x: float, fmt: str = ".3f") -> str:
     return "-" if x is None or (isinstance(x, float) and not math.isfinite(x)) else format(x, fmt)
 
 
+def wheelsets_text(digits: str) -> str:
+    """The flange column: the wheelsets with flange contact, '34' -> '3, 4', '' -> '-' (the table
+    stores them as one digit each)."""
+    return ", ".join(digits) if digits else "-"
+
+
+def frequency_text(f: float, amplitude_mm: float, fmt: str = ".3f") -> str:
+    """A frequency (Hz) for the tables, "-" when the amplitude it was read from (mm) is below
+    FREQUENCY_FLOOR or not finite."""
+    if not (isinstance(amplitude_mm, (float, np.floating)) and math.isfinite(amplitude_mm)) \
+            or amplitude_mm < FREQUENCY_FLOOR * 1e3:
+        return "-"
+    return _f(float(f), fmt)
+
+
+def run_length_text(duration: float) -> str:
+    """How a sweep's run length (s) compares with the paper's 1-3 minutes per speed."""
+    lo, hi = PAPER_RUN_S
+    if duration < lo:
+        return (f"The paper ran 1-3 minutes ({lo:g}-{hi:g} s) per speed; {duration:g} s is shorter than the paper's "
+                "shortest run, so the speeds near the stability limit may not have settled.")
+    if duration > hi:
+        return f"The paper ran 1-3 minutes ({lo:g}-{hi:g} s) per speed; {duration:g} s is longer than its longest run."
+    where = "its upper end" if duration == hi else "its lower end" if duration == lo else "within that range"
+    return f"The paper ran 1-3 minutes ({lo:g}-{hi:g} s) per speed; {duration:g} s is {where}."
+
+
+def resumed_cases(sweep_dir: Path) -> dict[str, float]:
+    """The cases (case key -> recorded run time elapsed_s, s) already finished without error in a
+    sweep directory, before this run resumes it: their rows are taken over, not run again."""
+    path = sweep_dir / CSV_NAME
+    if not path.exists() or path.stat().st_size == 0:
+        return {}
+    _, rows = read_rows(path)
+    out = {}
+    for r in rows:
+        if not r.get("error"):
+            try:
+                out[r["case"]] = float(r.get("elapsed_s") or "nan")
+            except ValueError:
+                out[r["case"]] = float("nan")
+    return out
+
+
 def _retire_stale_sweep(d: Path, fmu: Path, duration: float, set_names: Sequence[str]) -> None:
     """Move DIR/sweep aside (to sweep.previous) when it was made by another FMU build, with
     another duration or over other parameters, so that the report never mixes its rows with this
@@ -372,6 +449,7 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
         # 3. the sweep
         t1 = time.perf_counter()
         _retire_stale_sweep(out / "sweep", path, duration, list(sv))
+        before = resumed_cases(out / "sweep")
         log(f"sweep: {len(speeds)} speeds x {duration:g} s -> {out / 'sweep'}")
         rows = sweep(speeds, out / "sweep", duration=duration, sets=dict(sv), workers=workers, scheduler=scheduler,
                      fmu=path, progress=progress)
@@ -381,6 +459,10 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
         failed = [(float(r["speed_kmh"]), r["error"]) for r in rows if r["error"]]
         rows = rows[np.array([not r["error"] for r in rows], bool)] if failed else rows
         timing["sweep"] = time.perf_counter() - t1
+        resumed = [c for c in rows["case"] if c in before]
+        resumed_info = dict(cases=len(resumed), total=len(rows),
+                            elapsed_s=float(np.nansum([before[c] for c in resumed])) if resumed else 0.0,
+                            recorded=bool(resumed) and all(math.isfinite(before[c]) for c in resumed))
         # 4. time histories at the paper's speeds (the sweep keeps no time series: run again)
         t1 = time.perf_counter()
         runs = {s: simulate(s, duration, 0.01, start_values=sv, outputs=["q[1]", "q[2]", "q[19]", "q[23]"],
@@ -400,7 +482,8 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
 
     # 5. figures
     figs = dict(
-        bifurcation=figure_bifurcation(out / "bifurcation.png", rows, down, up, down_check, lc.speed_kmh, d),
+        bifurcation=figure_bifurcation(out / "bifurcation.png", rows, down, up, down_check, lc.speed_kmh, d,
+                                        down_speeds, up_speeds),
         frequency=figure_frequency(out / "frequency.png", rows, down, up, curve, lc.speed_kmh),
         histories=figure_time_histories(out / "time_histories.png", runs),
         poincare=figure_poincare(out / "poincare.png", runs),
@@ -416,7 +499,7 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
         sweep=rows, failed=failed, down=down, up=up, critical=crit, critical_check=crit_check,
         linear=lc, mode_checks=checks, curve=curve, conclusions=concl, figures=figs, timing=timing,
         settings=dict(duration=duration, dwell=dwell, up_dwell=up_dwell, step=step_kmh, fine=fine_step_kmh,
-                      bottom=bottom_kmh, top=top, kick=kick, d=d, params=p, overrides=sv,
+                      bottom=bottom_kmh, top=top, kick=kick, d=d, params=p, overrides=sv, resumed=resumed_info,
                       guid=read_interface(path).guid)))
     report = out / "report.md"
     report.write_text(text)
@@ -446,6 +529,35 @@ class ReportData:
     settings: dict
 
 
+def resumed_sentence(resumed: Mapping | None) -> str:
+    """The report's opening claim about where its numbers come from: all from this run, or all
+    but the sweep speeds resumed from an earlier run in the same folder."""
+    if not resumed or not resumed.get("cases"):
+        return "Every number below was measured in this run."
+    n, total = resumed["cases"], resumed["total"]
+    return (f"Every number below was measured in this run, except {n} of the {total} sweep speeds: those were "
+            "resumed from an earlier, interrupted run in the same folder (the same FMU, run length and parameters) "
+            "and taken over, not run again (see the timing table).")
+
+
+def timing_table(timing: Mapping[str, float], resumed: Mapping | None) -> str:
+    """The wall-time table (s). After a resume the sweep's row says how many of its speeds ran in
+    this run, and the resumed ones get their own row, with the per-case run times recorded by the
+    earlier run (summed: those cases ran in parallel, so this is not a wall time)."""
+    lines = ["| part | wall time [s] |", "|---|---|"]
+    n = resumed.get("cases", 0) if resumed else 0
+    for name, t in timing.items():
+        if name == "sweep" and n:
+            ran = resumed["total"] - n
+            lines.append(f"| sweep, {_n(ran, 'speed')} run in this run | {t:.1f} |")
+            old = (f"{resumed['elapsed_s']:.1f} summed over the cases, recorded by that run" if resumed.get("recorded")
+                   else "not recorded")
+            lines.append(f"| sweep, {_n(n, 'speed')} resumed from an earlier run (not run again) | - ({old}) |")
+        else:
+            lines.append(f"| {name} | {t:.1f} |")
+    return "\n".join(lines)
+
+
 def _render(r: ReportData) -> str:
     rows, failed, down, up = r.sweep, r.failed, r.down, r.up
     crit, crit_check, lc, checks, curve = r.critical, r.critical_check, r.linear, r.mode_checks, r.curve
@@ -456,7 +568,7 @@ def _render(r: ReportData) -> str:
     add("# Hunting stability of the Klasztorny (2004) Shinkansen vehicle model\n")
     add(f"Written by `python -m railfmu report` (railfmu {__version__}, FMU {s['guid']}) on "
         f"{datetime.datetime.now().isoformat(timespec='seconds')}; {timing['total']:.0f} s wall time. "
-        "Every number below was measured in this run.\n")
+        + resumed_sentence(s.get("resumed")) + "\n")
     if s["overrides"]:
         add("Parameter overrides: " + ", ".join(f"`{k} = {v:g}`" for k, v in s["overrides"].items()) + "\n")
 
@@ -498,7 +610,7 @@ def _render(r: ReportData) -> str:
     if len(slow):
         add(f"- **Not settled** at {', '.join(f'{v:g}' for v in slow['speed_kmh'])} km/h: neither decayed nor hunting "
             "by the end of the run; a longer run is needed there.")
-    add(f"- The paper ran 1-3 minutes per speed; {s['duration']:g} s is its upper end.")
+    add("- " + run_length_text(s["duration"]))
     add(f"- Continuations: the downward boundary (lowest hunting speed) is {_f(crit.down_last_hunting, 'g')} km/h with "
         f"{s['dwell']:g} s per speed and {_f(crit_check.down_last_hunting, 'g')} km/h with {2 * s['dwell']:g} s per speed.")
     above = curve[curve["max_real_per_s"] > 0]
@@ -516,9 +628,7 @@ def _render(r: ReportData) -> str:
     if failed:
         add("**Failed sweep cases** (left out of everything below): "
             + "; ".join(f"{v:g} km/h: {e}" for v, e in failed) + "\n")
-    add("| part | wall time [s] |\n|---|---|")
-    for name, t in timing.items():
-        add(f"| {name} | {t:.1f} |")
+    add(timing_table(timing, s.get("resumed")))
     add("")
 
     # linear
@@ -541,11 +651,14 @@ def _render(r: ReportData) -> str:
         f"the window with R^2 >= {DECAY_R2} (or stays below {VEHICLE_FLOOR * 1e3:g} mm), else **periodic** when the "
         f"Poincare section (q19 at the upward zero crossings of q1) repeats within {SECTION_SPREAD} of q19's range for "
         f"some period of 1-{MAX_PERIOD} crossings, else **irregular**. **Hunting**: some wheelset reaches "
-        f"{HUNTING_FRACTION:.0%} of d in the last {HUNTING_TAIL:g} s.\n")
+        f"{HUNTING_FRACTION:.0%} of d in the last {HUNTING_TAIL:g} s. Frequencies are printed as - where max |q1| "
+        f"of the window is below {FREQUENCY_FLOOR * 1e3:g} mm (no snaking left to measure); the flange column "
+        "lists the wheelsets with flange contact in the window.\n")
     tab = []
     for r in rows:
         tab.append([f"{r['speed_kmh']:g}", r["motion"], _f(r["max_abs_q1_mm"], ".3g"), _f(r["rms_q1_mm"], ".3g"),
-                    r["flange_wheelsets"] or "-", _f(r["crossing_frequency_hz"]), _f(r["frequency_hz"]),
+                    wheelsets_text(r["flange_wheelsets"]), frequency_text(r["crossing_frequency_hz"], r["max_abs_q1_mm"]),
+                    frequency_text(r["frequency_hz"], r["max_abs_q1_mm"]),
                     f"{_f(r['section_spread'], '.4f')} / {int(r['section_period']) if np.isfinite(r['section_period']) else '-'}",
                     _f(r["envelope_change"], "+.1%"), _f(r["first_flange_s"], ".1f"), _f(r["sigmaY_rms_kN"], ".1f")])
     add(_md_table(["v [km/h]", "motion", "max abs q1 [mm]", "rms q1 [mm]", "flange (wheelsets)", "f crossings [Hz]",
@@ -584,7 +697,8 @@ def _render(r: ReportData) -> str:
     for name, br in (("down", down), ("up", up)):
         for r in br:
             tab.append([name, f"{r['speed_kmh']:g}", "yes" if r["hunting"] else "no", r["motion"], _f(r["max_abs_q1_mm"], ".3g"),
-                        _f(r["max_abs_u_mm"], ".3g"), r["flange_wheelsets"] or "-", _f(r["frequency_u_hz"]),
+                        _f(r["max_abs_u_mm"], ".3g"), wheelsets_text(r["flange_wheelsets"]),
+                        frequency_text(r["frequency_u_hz"], r["max_abs_u_mm"]),
                         _f(r["sigmaY_rms_kN"], ".1f")])
     add("<details><summary>Continuation rows</summary>\n")
     add(_md_table(["branch", "v [km/h]", "hunting", "motion (q1)", "max abs q1 [mm]", "max abs u_j [mm]",

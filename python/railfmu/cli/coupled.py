@@ -130,7 +130,7 @@ def cmd_track(args: argparse.Namespace) -> int:
         write_csv(veh, out / f"{vehicle_name(k)}.csv")
     if r.tracks:
         write_csv(r.tracks[0], out / "rail_vehicle01.csv")
-    fig = plot_track(r, out / "body_accelerations.png", a, f"{args.speed:g} km/h, {sm['track']}")
+    fig = plot_track(r, out / "body_accelerations.png", a, f"{args.speed:g} km/h, {sm['track']}", settle=args.settle)
     (out / "summary.json").write_text(json.dumps(sm, indent=2))
     print(f"track    {sm['track']}; {args.vehicles} vehicle(s) at {args.speed:g} km/h, {args.duration:g} s "
           f"(ride indices after {args.settle:g} s)")

@@ -7,6 +7,7 @@ import json
 from pathlib import Path
 
 from ..analyses.metrics import summarize
+from ..core.fmu import model_parameter
 from ..core.results import write_csv
 from ..core.simulate import simulate
 from ..plots import time_histories
@@ -16,10 +17,12 @@ from .common import parse_set
 def cmd_run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    sets = parse_set(args.set)
     res = simulate(speed_kmh=args.speed, duration=args.duration, output_interval=args.output_interval,
-                   start_values=parse_set(args.set))
+                   start_values=sets)
     csv = write_csv(res, out / "outputs.csv")
-    fig = time_histories(res, out / "time_histories.png", title=f"{args.speed:g} km/h")
+    fig = time_histories(res, out / "time_histories.png", title=f"{args.speed:g} km/h",
+                         clearance=model_parameter("d", sets))
     s = summarize(res)
     (out / "summary.json").write_text(json.dumps(dict(speed_kmh=args.speed, duration_s=args.duration, **s), indent=2))
     print(f"speed                      {args.speed:g} km/h, {args.duration:g} s simulated")
