@@ -459,6 +459,56 @@ def test_out_of_range_values_are_refused_naming_variable_and_value(fmu):
     assert not problems, "\n".join(problems[:20])
 
 
+def _extreme_values(v: F.Var) -> list[float]:
+    """Values inside the declared range that a model may still refuse: the range's ends, and for
+    Reals 1e-300 and 1e300 where the range holds them."""
+    lo = v.min if v.min is not None else -math.inf
+    hi = v.max if v.max is not None else math.inf
+    out = [x for x in (v.min, v.max) if x is not None]
+    if v.type == "Real":
+        out += [x for x in (1e-300, 1e300, -1e300) if lo <= x <= hi]
+    return list(dict.fromkeys(out))
+
+
+def test_every_refusal_logs_why(fmu):
+    """Every in-range parameter value that a model refuses, at fmi2ExitInitializationMode or in
+    the first steps after it (a span L = 0, a zero mass, a non-finite spectrum amplitude, ...),
+    comes with a line at the refusal's status in that call's log that names a model variable and
+    its value: a user never sees a refusal without a reason. Where the parameter itself is out of
+    the model's physical range the line names it (L = 0); where a combination fails later (a
+    1e300 mass makes the effective stiffness indefinite, the force iteration does not converge)
+    it names the numerics that failed (h, epsilon). The values tried: each parameter's range
+    ends, and 1e-300 and 1e300 where allowed, one parameter at a time."""
+    problems, refused = [], 0
+    s = fmu.instantiate()
+    for v in fmu.settable(("parameter",)):
+        if v.type not in ("Real", "Integer"):
+            continue
+        for x in _extreme_values(v):
+            s.reset()
+            n0 = len(s.log)
+            st = s.init({v.name: x})
+            if st == F.OK:
+                t = 0.0
+                for _ in range(3):
+                    n0 = len(s.log)
+                    st = s.do_step(t, fmu.step)
+                    t += fmu.step
+                    if st != F.OK:
+                        break
+            if st == F.OK:
+                continue
+            refused += 1
+            new = [(status, m) for status, _, m in s.log[n0:]]
+            named = [m for status, m in new if status == st
+                     and any(n in fmu.by_name for n in re.findall(r"([A-Za-z_][\w\[\].]*) = [-+\d.einaf]", m))]
+            if not named:
+                problems.append(f"{v.name} = {x}: status {st}, logged {[m for _, m in new]!r}")
+    s.free()
+    assert refused > 0                   # the check ran on refusals (each FMU refuses some of these)
+    assert not problems, "\n".join(problems[:20])
+
+
 def zero_refused_at_init(fmu: F.FMU) -> dict[str, str]:
     """Every Real parameter whose declared min is 0, set to exactly 0: name -> error message
     for those refused at fmi2ExitInitializationMode."""

@@ -126,7 +126,15 @@ fmi2Status model_initialize(fmu_instance *in)
         qd0[i] = in->s.val[VR_qd_start(i + 1)];
     }
     if (nm_start(&d->s, q0, qd0, rail_load(d), force, d) != 0) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "initial accelerations are not finite");
+        /* name the initial values most likely at fault: the largest displacement and velocity */
+        int iq = 0, iv = 0;
+        for (int i = 1; i < RV_NDOF; i++) {
+            if (!(fabs(q0[i]) <= fabs(q0[iq]))) iq = i;
+            if (!(fabs(qd0[i]) <= fabs(qd0[iv]))) iv = i;
+        }
+        fmu_log(in, fmi2Error, FMU_LOG_ERROR,
+                "initial accelerations are not finite (largest initial values q_start[%d] = %g, qd_start[%d] = %g)",
+                iq + 1, q0[iq], iv + 1, qd0[iv]);
         return fmi2Error;
     }
     for (int j = 0; j < RV_NW; j++) d->in_contact[j] = fabs(q0[2 * j] - d->rail[j].y) > d->p.d;
