@@ -6,10 +6,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
+from scipy.integrate import quad
 from scipy.signal import welch
 
 from fmu_stepper import SteppedFMU
-from railfmu.core.fmu import fmu_path
+from railfmu.core.fmu import fmu_path, start_values
 
 # the German high-speed track spectra (docs/references.md), written out here independently of the C code
 # (rad/m, m^2/(rad/m))
@@ -26,6 +27,31 @@ def target(level: str, profile: str, om: np.ndarray) -> np.ndarray:
     if profile == "level":
         return av * base
     return av / B ** 2 * base * om ** 2 / (om ** 2 + OM_S ** 2)
+
+
+def repeat_length(lambda_min: float, lambda_max: float, n: int) -> float:
+    """2 pi / dOmega (m): after it every harmonic has advanced by the same phase, so the profile
+    holds no new track (it is a fixed combination of the first stretch and its Hilbert transform)."""
+    return 2 * np.pi / (2 * np.pi * (1 / lambda_min - 1 / lambda_max) / n)
+
+
+def band_rms(level: str, profile: str, lambda_min: float = 3.0, lambda_max: float = 150.0) -> float:
+    """The rms of a profile (m, cross-level rad): the square root of the one-sided spectrum
+    integrated over the generated band of wavenumbers."""
+    var, _ = quad(lambda om: float(target(level, profile, np.array(om))), 2 * np.pi / lambda_max,
+                  2 * np.pi / lambda_min, limit=200, epsrel=1e-10)
+    return float(np.sqrt(var))
+
+
+def hermite_bound(level: str, profile: str, per_lambda: int = 32, n: int = 2048, lambda_min: float = 3.0,
+                  lambda_max: float = 150.0) -> float:
+    """An upper bound on the error of the cubic Hermite interpolant of the profile (m, rad):
+    |r - H r| <= ds^4 / 384 max |r^(4)| (the remainder of two-point Hermite interpolation), and
+    |r^(4)| <= sum_k a_k Omega_k^4 for r = sum_k a_k cos(Omega_k s + phi_k)."""
+    dom = 2 * np.pi * (1 / lambda_min - 1 / lambda_max) / n
+    om = 2 * np.pi / lambda_max + (np.arange(n) + 0.5) * dom
+    a = np.sqrt(2 * target(level, profile, om) * dom)
+    return (lambda_min / per_lambda) ** 4 / 384 * float(np.sum(a * om ** 4))
 
 
 @pytest.fixture(scope="module")
@@ -56,12 +82,14 @@ def sample(path, xs, **params):
 
 @pytest.mark.parametrize("level", ["low", "high"])
 def test_welch_psd_matches_the_target_spectrum(track_fmu, level):
-    """An 8 km realisation's Welch PSD (512 m Hann segments, half overlap), averaged over
+    """The Welch PSD (512 m Hann segments, half overlap) of 6144 m of a realisation, all of it new
+    track (the default 2048 harmonics repeat after 2 pi / dOmega = 6269 m), averaged over
     1/3-octave bands inside the generated band 3-150 m, is within 25 % of the target spectrum
     for alignment, level and cross-level. Welch's one-sided PSD per cycle/m is converted to
     per rad/m: S(Omega) = P(f) / (2 pi) at Omega = 2 pi f."""
     dx = 0.25
-    xs = np.arange(0.0, 8192.0, dx)
+    xs = np.arange(0.0, 6144.0, dx)
+    assert xs[-1] < repeat_length(3.0, 150.0, 2048)
     r = sample(track_fmu, xs, spectrum=SPECTRUM[level], seed=7)
     f, P = welch(r.T, fs=1 / dx, nperseg=int(512 / dx), axis=-1)
     om, S = 2 * np.pi * f, P / (2 * np.pi)
@@ -172,18 +200,25 @@ def test_bad_parameters_are_refused_with_a_message(track_fmu, values, message):
 
 def test_interpolated_profile_matches_the_exact_sum_at_fourth_order(track_fmu):
     """The outputs interpolate the profile on samplesPerLambda points per lambdaMin (cubic Hermite
-    on exact values and slopes); samplesPerLambda = 0 sums every harmonic at every position. At
-    1,200 random positions over 5 km: the default 32 stays within 1e-6 of each profile's rms
-    (measured 2.5e-7 alignment, 2.8e-7 level, 9.6e-7 cross-level), and halving the spacing
-    shrinks the error about 16 times, as a cubic interpolant's h^4 error should (a coarser grid
-    gives 5.5e-6 at 16 and 6.7e-5 at 8 points: a factor 12-20 per halving). The rail rates,
-    v times the interpolant's slope, within 2e-4 of their rms (measured 5.4e-5)."""
+    on exact values and slopes); samplesPerLambda = 0 sums every harmonic at every position. The
+    default 32 stays within the Hermite remainder's bound ds^4/384 sum_k a_k Omega_k^4 (at the
+    defaults 4.3e-6 of the rms for alignment and level, 1.3e-5 for the cross-level), both at
+    1,200 random positions over 5 km and densely, at 8 points per grid interval over 300 m, and
+    halving the spacing shrinks the error about 16 times, as a cubic interpolant's h^4 error
+    should (a factor 12-20 per halving measured). The rail rates, v times the interpolant's
+    slope, within 2e-4 of their rms (measured 5.4e-5)."""
     rng = np.random.default_rng(1)
     xs = np.sort(rng.uniform(-50.0, 5000.0, 1200))
     exact = sample(track_fmu, xs, spectrum=2, samplesPerLambda=0)
     rms = np.sqrt((exact ** 2).mean(axis=0))
     err = {n: np.abs(sample(track_fmu, xs, spectrum=2, samplesPerLambda=n) - exact).max(axis=0) / rms for n in (8, 16, 32)}
-    assert np.all(err[32] < 1e-6), err[32]
+    bound = np.array([hermite_bound("high", p) for p in ("alignment", "level", "crossLevel")])
+    assert np.all(err[32] * rms < bound), (err[32] * rms, bound)
+    dense = np.arange(1234.5, 1534.5, 3.0 / 32 / 8)
+    exact_d = sample(track_fmu, dense, spectrum=2, samplesPerLambda=0)
+    err_d = np.abs(sample(track_fmu, dense, spectrum=2) - exact_d).max(axis=0)
+    assert np.all(err_d < bound), (err_d, bound)
+    assert np.all(err_d > 1e-3 * bound)          # the comparison sees the interpolation error at all
     for coarse, fine in ((8, 16), (16, 32)):
         assert np.all((err[coarse] / err[fine] > 8) & (err[coarse] / err[fine] < 32)), (coarse, err[coarse] / err[fine])
 
@@ -196,3 +231,25 @@ def test_interpolated_profile_matches_the_exact_sum_at_fourth_order(track_fmu):
         return np.array(out)
     exact_rates = rates(0)
     assert np.abs(rates(32) - exact_rates).max() < 2e-4 * np.sqrt((exact_rates ** 2).mean())
+
+
+@pytest.mark.parametrize("level, mm", [("low", (2.08, 2.86)), ("high", (3.53, 4.69))])
+def test_rms_over_one_repeat_length_is_the_spectrum_integrated_over_the_band(track_fmu, level, mm):
+    """Over exactly one repeat length 2 pi / dOmega the harmonics are orthogonal, so the mean
+    square of the realisation is sum_k a_k^2 / 2 = sum_k S(Omega_k) dOmega, the midpoint rule of
+    the spectrum's integral over the band: the sampled rms (every 0.25 m over 6269 m, seed 3)
+    equals the integral's square root within 0.5 % for alignment, level and cross-level, and the
+    integrals give the rms values the README states (mm, alignment and level)."""
+    L = repeat_length(3.0, 150.0, 2048)
+    xs = np.arange(0.0, L, L / round(L / 0.25))
+    r = sample(track_fmu, xs, spectrum=SPECTRUM[level], seed=3)
+    for p, name in enumerate(("alignment", "level", "crossLevel")):
+        assert np.sqrt(np.mean(r[:, p] ** 2)) == pytest.approx(band_rms(level, name), rel=5e-3), name
+    assert (round(band_rms(level, "alignment") * 1e3, 2), round(band_rms(level, "level") * 1e3, 2)) == mm
+
+
+def test_cross_level_is_an_angle_over_the_vehicles_contact_base():
+    """crossLevel is an angle (rad): the rails' height difference is 2 b crossLevel, with b half
+    the contact-point spacing. The Track's b (in its spectrum) is the vehicle's b, so the height
+    difference the spectrum describes is over the vehicle's own contact base."""
+    assert start_values(fmu_path("Track"))["b"] == start_values(fmu_path("RailVehicle"))["b"] == B
