@@ -3,12 +3,16 @@ image comparison: the data each figure draws, its labels and titles, and the rep
 and table cells, from small synthetic results whose right answer is known by construction."""
 from __future__ import annotations
 
+from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from railfmu import plots, report
+from railfmu.analyses.continuation import Kick, NonlinearCritical
+from railfmu.analyses.linear import LinearCritical, ModeGrowth
+from railfmu.analyses.metrics import metrics_dtype
 from railfmu.core.fmu import WHEELSETS
 
 T = np.linspace(0.0, 10.0, 1001)
@@ -207,3 +211,56 @@ def test_report_flange_column_and_frequencies_are_readable():
     assert report.frequency_text(2.213, 9.1) == "2.213"
     assert report.frequency_text(2.2, float("nan")) == "-"
     assert report.frequency_text(float("nan"), 9.1) == "-"
+
+
+def report_data(duration: float, resumed: dict | None) -> report.ReportData:
+    """A synthetic report: 15 sweep speeds 160-300 km/h, stable (decayed to 1e-18 mm, where the
+    spectral peak reads 0.5 Hz) up to 220, hunting with flange contact on every wheelset above."""
+    speeds = np.arange(160.0, 301.0, 10.0)
+    rows = np.zeros(len(speeds), dtype=metrics_dtype())
+    hunt = speeds >= 230
+    rows["speed_kmh"] = speeds
+    rows["motion"] = np.where(hunt, "periodic", "stable")
+    rows["hunting"] = rows["flange_contact"] = rows["steady"] = hunt
+    rows["max_abs_q1_mm"] = np.where(hunt, 9.1, 1e-18)
+    rows["max_abs_u_mm"] = rows["max_abs_q1_run_mm"] = rows["max_abs_q1_mm"]
+    rows["rms_q1_mm"] = rows["max_abs_q1_mm"] / 2
+    rows["max_abs_q19_mm"] = np.where(hunt, 5.0, 1e-18)
+    rows["frequency_hz"] = rows["crossing_frequency_hz"] = rows["frequency_u_hz"] = np.where(hunt, 2.2, 0.5)
+    rows["flange_wheelsets"] = np.where(hunt, "1234", "")
+    rows["first_flange_s"] = np.where(hunt, 5.0, np.nan)
+    rows["envelope_change"] = np.where(hunt, 0.01, -0.5)
+    rows["section_spread"], rows["section_period"] = 0.001, 1
+    rows["sigmaY_rms_kN"], rows["sigmaY_limit_kN"] = np.where(hunt, 30.0, 0.0), 27.69
+    branch = np.zeros(len(speeds), dtype=metrics_dtype() + [("t_end_s", float)])
+    for name in rows.dtype.names:
+        branch[name] = rows[name]
+    grid = np.arange(60.0, 301.0, 10.0)
+    curve = np.zeros(len(grid), dtype=[(n, float) for n in ("speed_kmh", "max_real_per_s", "frequency_hz",
+                                                            "hunting_mode_real_per_s", "hunting_mode_frequency_hz")])
+    curve["speed_kmh"], curve["max_real_per_s"], curve["frequency_hz"] = grid, (grid - 226.7) / 1000, 2.0
+    names = ("frequency", "bifurcation", "histories", "poincare", "en14363")
+    params = {"h": 1e-4, "lambda": 0.01, "epsilon": 0.01, "qd_start[23]": 0.01}
+    return report.ReportData(
+        sweep=rows, failed=[], down=branch[::-1], up=branch, critical=NonlinearCritical(230.0, 220.0, 230.0, 220.0),
+        critical_check=NonlinearCritical(230.0, 220.0, None, None),
+        linear=LinearCritical(226.7, 2.1, complex(0.0, 13.2)), mode_checks=[ModeGrowth(224.7, -0.01, -0.01, 2.1, 2.1)],
+        curve=curve, conclusions=report.conclusions(rows, 226.7, 0.0091),
+        figures={n: Path(f"{n}.png") for n in names}, timing={"linear analysis": 12.0, "sweep": 0.1, "total": 50.0},
+        settings=dict(duration=duration, dwell=60.0, up_dwell=120.0, step=10.0, fine=2.0, bottom=60.0, top=300.0,
+                      kick=Kick(), d=0.0091, params=params, overrides={}, guid="{x}", resumed=resumed))
+
+
+def test_report_text_after_a_resume_with_readable_cells():
+    text = report._render(report_data(30.0, dict(cases=15, total=15, elapsed_s=2710.4, recorded=True)))
+    assert "Every number below was measured in this run, except 15 of the 15 sweep speeds" in text
+    assert "| sweep | 0.1 |" not in text and "resumed from an earlier run (not run again)" in text
+    assert "30 s is shorter than the paper's shortest run" in text and "upper end" not in text
+    assert "1234" not in text and "| 1, 2, 3, 4 |" in text
+    stable = next(line for line in text.splitlines() if line.startswith("| 160 | stable |"))
+    assert "0.500" not in stable and "| - | - |" in stable
+    hunting = next(line for line in text.splitlines() if line.startswith("| 250 | periodic |"))
+    assert "| 2.200 | 2.200 |" in hunting
+    fresh = report._render(report_data(180.0, None))
+    assert "Every number below was measured in this run.\n" in fresh and "| sweep | 0.1 |" in fresh
+    assert "180 s is its upper end" in fresh
