@@ -264,3 +264,14 @@ def test_report_text_after_a_resume_with_readable_cells():
     fresh = report._render(report_data(180.0, None))
     assert "Every number below was measured in this run.\n" in fresh and "| sweep | 0.1 |" in fresh
     assert "180 s is its upper end" in fresh
+
+
+def test_report_time_histories_draw_the_flange_clearance_on_q1(monkeypatch):
+    figs = capture(monkeypatch, report)
+    res = np.zeros(len(T), dtype=[(n, float) for n in ["time", "q[1]", "q[2]", "q[19]", "q[23]"]])
+    res["time"] = T
+    report.figure_time_histories("h.png", {230.0: res, 250.0: res}, clearance=0.0091)
+    axes = np.array(figs[0].axes).reshape(4, 2)
+    for ax in axes[0]:
+        assert sorted(float(line.get_ydata()[0]) for line in ax.get_lines()[1:]) == pytest.approx([-9.1, 9.1])
+    assert all(len(ax.get_lines()) == 1 for ax in axes[1:].ravel())

@@ -257,9 +257,11 @@ def figure_frequency(path: Path, sweep_rows: np.ndarray, down: np.ndarray, up: n
     return save_figure(fig, path, dpi=110)
 
 
-def figure_time_histories(path: Path, runs: Mapping[float, np.ndarray], span: float = 10.0) -> Path:
+def figure_time_histories(path: Path, runs: Mapping[float, np.ndarray], span: float = 10.0,
+                          clearance: float | None = None) -> Path:
     """q1, q2, q19, q23 over the last `span` s at each speed: rows q1, q2, q19, q23 and one
-    column per speed, numbered like the paper's Figs. 10-21."""
+    column per speed, numbered like the paper's Figs. 10-21; with `clearance` (d, m) the lines
+    q1 = +-d."""
     plt = pyplot()
     speeds = list(runs)
     fig, axes = plt.subplots(4, len(speeds), figsize=(4.2 * len(speeds), 9), sharex="col", squeeze=False)
@@ -270,6 +272,11 @@ def figure_time_histories(path: Path, runs: Mapping[float, np.ndarray], span: fl
         for r, (name, label, unit) in enumerate(PAPER_COORDINATES):
             ax = axes[r][c]
             ax.plot(t[m], res[name][m] * 1e3, lw=0.8)
+            if name == "q[1]" and clearance is not None:
+                for sign in (1, -1):
+                    ax.axhline(sign * clearance * 1e3, color="r", ls="--", lw=0.8,
+                               label=f"±d = ±{clearance * 1e3:g} mm" if sign > 0 else None)
+                ax.legend(fontsize=7, loc="upper right")
             ax.set_title(f"Fig. {10 + 4 * c + r}: {name.replace('[', '').replace(']', '')}, {s:g} km/h", fontsize=9)
             if c == 0:
                 ax.set_ylabel(f"{label}\n[{unit}]", fontsize=8)
@@ -485,7 +492,7 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
         bifurcation=figure_bifurcation(out / "bifurcation.png", rows, down, up, down_check, lc.speed_kmh, d,
                                         down_speeds, up_speeds),
         frequency=figure_frequency(out / "frequency.png", rows, down, up, curve, lc.speed_kmh),
-        histories=figure_time_histories(out / "time_histories.png", runs),
+        histories=figure_time_histories(out / "time_histories.png", runs, clearance=d),
         poincare=figure_poincare(out / "poincare.png", runs),
         en14363=figure_en14363(out / "en14363.png", rows, down, up),
     )
