@@ -76,7 +76,8 @@ def test_wheel_loads_cover_every_vehicle_and_name_the_ones_drawn():
                                                         plots.y_over_q(res.vehicles[2], j)], axis=0))
     txt = texts(plots.wheels_figure(res, 1.2, "8 vehicles at 250 km/h"))
     assert "all 8 vehicles" in txt and "vehicle 6 (lowest Q)" in txt and "vehicle 3 (largest Y/Q)" in txt
-    assert "Nadal limit 1.20" in txt
+    assert "Nadal limit 1.20" in txt and "Q = 0 (wheel lift)" in txt       # 18 kN of 68: lift is near
+    assert "Q = 0" not in texts(plots.wheels_figure(train(2, 5, 1), 1.2, ""))   # 63 kN of 68: not drawn
 
 
 def test_wheel_loads_refuse_vehicles_sampled_at_other_times():

@@ -129,7 +129,8 @@ def wheels_figure(res, nadal: float, title: str):
     ax[0].fill_between(t, w["Q_min"] / 1e3, w["Q_max"] / 1e3, color="0.8", lw=0, label=f"{every}: smallest to largest")
     ax[0].plot(t, w["Q_min_vehicle"] / 1e3, lw=0.7, color="C0",
                label=f"vehicle {w['lowest_q'] + 1} (lowest Q): its smallest wheel load")
-    ax[0].axhline(0.0, color="r", ls="--", lw=0.8, label="Q = 0 (wheel lift)")
+    if np.min(w["Q_min"]) < 0.5 * np.max(w["Q_max"]):     # only then is wheel lift near enough to draw
+        ax[0].axhline(0.0, color="r", ls="--", lw=0.8, label="Q = 0 (wheel lift)")
     ax[1].plot(t, w["YQ_max"], lw=0.6, color="0.5", label=f"{every}: largest")
     ax[1].plot(t, w["YQ_max_vehicle"], lw=0.7, color="C1", label=f"vehicle {w['largest_yq'] + 1} (largest Y/Q)")
     ax[1].axhline(nadal, color="r", ls="--", lw=1, label=f"Nadal limit {nadal:.2f}")
