@@ -276,3 +276,16 @@ def test_report_time_histories_draw_the_flange_clearance_on_q1(monkeypatch):
     for ax in axes[0]:
         assert sorted(float(line.get_ydata()[0]) for line in ax.get_lines()[1:]) == pytest.approx([-9.1, 9.1])
     assert all(len(ax.get_lines()) == 1 for ax in axes[1:].ravel())
+
+
+def test_report_says_when_the_run_is_too_short_for_the_hunting_amplitude():
+    assert "leaving 146 s of flange-bounded motion" in report.hunting_onset_text(24.0, 240.0, 180.0)
+    short = report.hunting_onset_text(24.8, 240.0, 30.0)
+    assert "leaving" not in short and "inside the last 10 s window" in short
+    rows = np.zeros(3, dtype=metrics_dtype())
+    rows["speed_kmh"], rows["envelope_change"] = (240.0, 250.0, 260.0), (3.16, 8.25, 0.019)
+    rows["steady"] = np.abs(rows["envelope_change"]) < 0.1
+    text = report.steadiness_text(rows)
+    assert "at 1 of 3 hunting speeds; not at 240, 250 km/h, where it changes by up to 825.0%" in text
+    rows["envelope_change"], rows["steady"] = (0.05, -0.02, 0.019), True
+    assert "at most 5.0% at every hunting speed: a quasi-steady amplitude" in report.steadiness_text(rows)

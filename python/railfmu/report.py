@@ -181,42 +181,47 @@ def figure_bifurcation(path: Path, sweep_rows: np.ndarray, down: np.ndarray, up:
     coarse speeds of each branch (down_speeds, up_speeds, km/h; None: every row is coarse) as
     lines and its refinement as separate markers."""
     plt = pyplot()
-    fig, ax = plt.subplots(figsize=(9, 5.5))
+    fig, ax = plt.subplots(figsize=(12, 5.5))
+    floor = 1e-7                                  # mm: the log axis' bottom, where smaller values are drawn
+
+    def y(x):
+        return np.maximum(x, floor)
+
     dc, df = split_refinement(down, down["speed_kmh"] if down_speeds is None else down_speeds)
     uc, uf = split_refinement(up, up["speed_kmh"] if up_speeds is None else up_speeds)
-    ax.plot(dc["speed_kmh"], dc["max_abs_q1_mm"], "-v", color="C3", ms=4, label="continuation down: max |q1|")
-    ax.plot(dc["speed_kmh"], dc["max_abs_u_mm"], "--", color="C3", lw=1, label="continuation down: max |u_j|, any wheelset")
+    ax.plot(dc["speed_kmh"], y(dc["max_abs_q1_mm"]), "-v", color="C3", ms=4, label="continuation down: max |q1|")
+    ax.plot(dc["speed_kmh"], y(dc["max_abs_u_mm"]), "--", color="C3", lw=1, label="continuation down: max |u_j|, any wheelset")
     if len(df):
-        ax.plot(df["speed_kmh"], df["max_abs_q1_mm"], "v", mfc="none", color="C3", ms=6,
+        ax.plot(df["speed_kmh"], y(df["max_abs_q1_mm"]), "v", mfc="none", color="C3", ms=6,
                 label="continuation down, boundary refined: max |q1|")
     if down_check is not None:
         cc, cf = split_refinement(down_check, down_check["speed_kmh"] if down_speeds is None else down_speeds)
-        ax.plot(cc["speed_kmh"], cc["max_abs_u_mm"], ":", color="C1", lw=1.2,
+        ax.plot(cc["speed_kmh"], y(cc["max_abs_u_mm"]), ":", color="C1", lw=1.2,
                 label="continuation down, twice the dwell: max |u_j|")
         if len(cf):
-            ax.plot(cf["speed_kmh"], cf["max_abs_u_mm"], "x", color="C1", ms=5,
+            ax.plot(cf["speed_kmh"], y(cf["max_abs_u_mm"]), "x", color="C1", ms=5,
                     label="continuation down, twice the dwell, refined: max |u_j|")
-    ax.plot(uc["speed_kmh"], uc["max_abs_q1_mm"], "-^", color="C0", ms=4, label="continuation up: max |q1|")
+    ax.plot(uc["speed_kmh"], y(uc["max_abs_q1_mm"]), "-^", color="C0", ms=4, label="continuation up: max |q1|")
     if len(uf):
-        ax.plot(uf["speed_kmh"], np.maximum(uf["max_abs_q1_mm"], 1e-7), "^", mfc="none", color="C0", ms=6,
+        ax.plot(uf["speed_kmh"], y(uf["max_abs_q1_mm"]), "^", mfc="none", color="C0", ms=6,
                 label="continuation up, boundary refined: max |q1|")
     colors = {"stable": "C2", "periodic": "C4", "irregular": "k"}
     for m, c in colors.items():
         sel = sweep_rows["motion"] == m
         if np.any(sel):
-            ax.plot(sweep_rows["speed_kmh"][sel], np.maximum(sweep_rows["max_abs_q1_mm"][sel], 1e-7), "o", mfc="none",
+            ax.plot(sweep_rows["speed_kmh"][sel], y(sweep_rows["max_abs_q1_mm"][sel]), "o", mfc="none",
                     mec=c, ms=9, mew=1.5, label=f"sweep (paper's start): {m}")
     ax.axhline(clearance * 1e3, color="0.5", lw=0.8)
     ax.text(ax.get_xlim()[0], clearance * 1e3 * 1.15, " flange clearance d", color="0.4", fontsize=8)
     ax.axvline(v_linear, color="0.5", lw=0.8, ls="--")
     ax.text(v_linear, 1e-6, f" linear critical\n {v_linear:.1f} km/h", color="0.4", fontsize=8)
     ax.set_yscale("log")
-    ax.set_ylim(1e-7, 60)
+    ax.set_ylim(floor / 2, 60)
     ax.set_xlabel("service speed [km/h]")
     ax.set_ylabel("max |q1| over the last 10 s [mm]\n(values below 1e-7 mm drawn at 1e-7)")
     ax.set_title("Bifurcation diagram: hunting amplitude against speed")
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=7.5, loc="center left")
+    ax.legend(fontsize=7.5, loc="center left", bbox_to_anchor=(1.01, 0.5))   # outside: never over data
     return save_figure(fig, path, dpi=110)
 
 
@@ -536,6 +541,32 @@ class ReportData:
     settings: dict
 
 
+def hunting_onset_text(latest_s: float, speed_kmh: float, duration: float, window: float = 10.0) -> str:
+    """How long the latest-starting hunting speed had between its first flange contact
+    (latest_s, s) and the last `window` s of its `duration` s run."""
+    lead = duration - window - latest_s
+    head = (f"Sweep, unstable speeds: flange contact starts by t = {latest_s:.1f} s at the latest ({speed_kmh:g} km/h, "
+            "nearest the stability limit), ")
+    if lead >= 0:
+        return head + f"leaving {lead:.0f} s of flange-bounded motion before the last {window:g} s window."
+    return head + (f"inside the last {window:g} s window: there the window holds the onset of hunting, not "
+                   "flange-bounded motion, and the run is too short for its amplitude.")
+
+
+def steadiness_text(hunt: np.ndarray) -> str:
+    """Whether the hunting rows' q1 envelope is quasi-steady (changes by less than
+    DECAY_FRACTION across the window), with the speeds where it is not."""
+    change = np.abs(hunt["envelope_change"])
+    if bool(np.all(hunt["steady"])):
+        return (f"Across the window the envelope of q1 changes by at most {np.nanmax(change):.1%} at every hunting "
+                "speed: a quasi-steady amplitude.")
+    bad = hunt[~hunt["steady"]]
+    return (f"The envelope of q1 is quasi-steady (changes by less than {DECAY_FRACTION:.0%} across the window) at "
+            f"{int(np.sum(hunt['steady']))} of {len(hunt)} hunting speeds; not at "
+            + ", ".join(f"{v:g}" for v in bad["speed_kmh"])
+            + f" km/h, where it changes by up to {np.nanmax(np.abs(bad['envelope_change'])):.1%}.")
+
+
 def resumed_sentence(resumed: Mapping | None) -> str:
     """The report's opening claim about where its numbers come from: all from this run, or all
     but the sweep speeds resumed from an earlier run in the same folder."""
@@ -601,11 +632,7 @@ def _render(r: ReportData) -> str:
     if len(hunt):
         i = int(np.nanargmax(hunt["first_flange_s"]))
         latest, at = float(hunt["first_flange_s"][i]), float(hunt["speed_kmh"][i])
-        add(f"- Sweep, unstable speeds: flange contact starts by t = {latest:.1f} s at the latest ({at:g} km/h, nearest "
-            f"the stability limit), leaving {s['duration'] - latest - 10:.0f} s of flange-bounded motion before the last 10 s "
-            f"window; across that window the envelope of q1 changes by at most "
-            f"{np.nanmax(np.abs(hunt['envelope_change'])):.1%} (a quasi-steady amplitude: "
-            f"{int(np.sum(hunt['steady']))} of {len(hunt)} speeds within {DECAY_FRACTION:.0%}).")
+        add("- " + hunting_onset_text(latest, at, s["duration"]) + " " + steadiness_text(hunt))
     if len(stab):
         add(f"- Sweep, stable speeds: by the last window max |q1| is at most {np.max(stab['max_abs_q1_mm']):.3g} mm "
             f"(from {np.min(stab['max_abs_q1_run_mm']):.2f}-{np.max(stab['max_abs_q1_run_mm']):.2f} mm after the initial "
