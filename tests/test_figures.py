@@ -179,11 +179,11 @@ def test_report_timing_after_a_resume_does_not_claim_the_sweep_ran():
     resumed = dict(cases=15, total=15, elapsed_s=2710.4, recorded=True)
     tab = report.timing_table(timing, resumed)
     assert "| sweep | 0.1 |" not in tab
-    assert "| sweep, 0 speeds run in this run | 0.1 |" in tab
+    assert "| sweep, 0 speeds computed in this run | 0.1 |" in tab
     assert "15 speeds resumed from an earlier run (not run again) | - (2710.4 summed over the cases" in tab
     assert "except 15 of the 15 sweep speeds" in report.resumed_sentence(resumed)
     partly = report.timing_table(timing, dict(cases=1, total=15, elapsed_s=float("nan"), recorded=False))
-    assert "14 speeds run in this run" in partly and "1 speed resumed" in partly and "not recorded" in partly
+    assert "14 speeds computed in this run" in partly and "1 speed resumed" in partly and "not recorded" in partly
 
 
 def test_resumed_cases_reads_the_finished_rows(tmp_path):

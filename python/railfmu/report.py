@@ -574,7 +574,7 @@ def resumed_sentence(resumed: Mapping | None) -> str:
         return "Every number below was measured in this run."
     n, total = resumed["cases"], resumed["total"]
     return (f"Every number below was measured in this run, except {n} of the {total} sweep speeds: those were "
-            "resumed from an earlier, interrupted run in the same folder (the same FMU, run length and parameters) "
+            "resumed from an earlier run in the same folder (the same FMU, run length and parameters) "
             "and taken over, not run again (see the timing table).")
 
 
@@ -587,7 +587,7 @@ def timing_table(timing: Mapping[str, float], resumed: Mapping | None) -> str:
     for name, t in timing.items():
         if name == "sweep" and n:
             ran = resumed["total"] - n
-            lines.append(f"| sweep, {_n(ran, 'speed')} run in this run | {t:.1f} |")
+            lines.append(f"| sweep, {_n(ran, 'speed')} computed in this run | {t:.1f} |")
             old = (f"{resumed['elapsed_s']:.1f} summed over the cases, recorded by that run" if resumed.get("recorded")
                    else "not recorded")
             lines.append(f"| sweep, {_n(n, 'speed')} resumed from an earlier run (not run again) | - ({old}) |")
