@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 from scipy.integrate import quad
 from scipy.signal import welch
 
@@ -253,3 +253,7 @@ def test_cross_level_is_an_angle_over_the_vehicles_contact_base():
     the contact-point spacing. The Track's b (in its spectrum) is the vehicle's b, so the height
     difference the spectrum describes is over the vehicle's own contact base."""
     assert start_values(fmu_path("Track"))["b"] == start_values(fmu_path("RailVehicle"))["b"] == B
+    md = read_model_description(str(fmu_path("Track")))
+    for v in md.modelVariables:
+        if v.name.endswith(".crossLevel"):
+            assert v.declaredType.unit == "rad" and "height difference is 2 b times it" in v.description, v.name

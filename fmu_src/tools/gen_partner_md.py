@@ -283,8 +283,9 @@ def track_md() -> str:
                Var(f"wheelset[{j}].rail.vz", "output", "continuous", f"rate of wheelset[{j}].rail.z",
                    declared="Velocity", depends_on=[f"{base}.vz"], initially_depends_on=at + ["v", f"{base}.vz"]),
                Var(f"wheelset[{j}].crossLevel", "output", "continuous",
-                   f"cross-level irregularity under wheelset {j} as the spectrum defines it (rad); not an input of "
-                   "RailVehicle, whose wheelsets have no roll", declared="Angle", initially_depends_on=at + ["b"])]
+                   f"cross-level irregularity under wheelset {j}, an angle as the spectrum defines it (rad): the "
+                   "rails' height difference is 2 b times it; not an input of RailVehicle, whose wheelsets have no "
+                   "roll", declared="Angle", initially_depends_on=at + ["b"])]
     # appended after the first interface: the vertical acceleration along the moving wheelset, in and out
     vs += [Var(f"wheelset[{j}].base.az", "input", "continuous",
                f"vertical rail acceleration (down) of the supporting structure under the moving wheelset {j} "

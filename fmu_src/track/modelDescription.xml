@@ -134,7 +134,7 @@
     <!-- 33 --><ScalarVariable name="wheelset[1].rail.vz" valueReference="32" causality="output" variability="continuous" description="rate of wheelset[1].rail.z">
       <Real declaredType="Velocity"/>
     </ScalarVariable>
-    <!-- 34 --><ScalarVariable name="wheelset[1].crossLevel" valueReference="33" causality="output" variability="continuous" description="cross-level irregularity under wheelset 1 as the spectrum defines it (rad); not an input of RailVehicle, whose wheelsets have no roll">
+    <!-- 34 --><ScalarVariable name="wheelset[1].crossLevel" valueReference="33" causality="output" variability="continuous" description="cross-level irregularity under wheelset 1, an angle as the spectrum defines it (rad): the rails' height difference is 2 b times it; not an input of RailVehicle, whose wheelsets have no roll">
       <Real declaredType="Angle"/>
     </ScalarVariable>
     <!-- 35 --><ScalarVariable name="wheelset[2].rail.y" valueReference="34" causality="output" variability="continuous" description="lateral rail position under wheelset 2: base + alignment irregularity">
@@ -149,7 +149,7 @@
     <!-- 38 --><ScalarVariable name="wheelset[2].rail.vz" valueReference="37" causality="output" variability="continuous" description="rate of wheelset[2].rail.z">
       <Real declaredType="Velocity"/>
     </ScalarVariable>
-    <!-- 39 --><ScalarVariable name="wheelset[2].crossLevel" valueReference="38" causality="output" variability="continuous" description="cross-level irregularity under wheelset 2 as the spectrum defines it (rad); not an input of RailVehicle, whose wheelsets have no roll">
+    <!-- 39 --><ScalarVariable name="wheelset[2].crossLevel" valueReference="38" causality="output" variability="continuous" description="cross-level irregularity under wheelset 2, an angle as the spectrum defines it (rad): the rails' height difference is 2 b times it; not an input of RailVehicle, whose wheelsets have no roll">
       <Real declaredType="Angle"/>
     </ScalarVariable>
     <!-- 40 --><ScalarVariable name="wheelset[3].rail.y" valueReference="39" causality="output" variability="continuous" description="lateral rail position under wheelset 3: base + alignment irregularity">
@@ -164,7 +164,7 @@
     <!-- 43 --><ScalarVariable name="wheelset[3].rail.vz" valueReference="42" causality="output" variability="continuous" description="rate of wheelset[3].rail.z">
       <Real declaredType="Velocity"/>
     </ScalarVariable>
-    <!-- 44 --><ScalarVariable name="wheelset[3].crossLevel" valueReference="43" causality="output" variability="continuous" description="cross-level irregularity under wheelset 3 as the spectrum defines it (rad); not an input of RailVehicle, whose wheelsets have no roll">
+    <!-- 44 --><ScalarVariable name="wheelset[3].crossLevel" valueReference="43" causality="output" variability="continuous" description="cross-level irregularity under wheelset 3, an angle as the spectrum defines it (rad): the rails' height difference is 2 b times it; not an input of RailVehicle, whose wheelsets have no roll">
       <Real declaredType="Angle"/>
     </ScalarVariable>
     <!-- 45 --><ScalarVariable name="wheelset[4].rail.y" valueReference="44" causality="output" variability="continuous" description="lateral rail position under wheelset 4: base + alignment irregularity">
@@ -179,7 +179,7 @@
     <!-- 48 --><ScalarVariable name="wheelset[4].rail.vz" valueReference="47" causality="output" variability="continuous" description="rate of wheelset[4].rail.z">
       <Real declaredType="Velocity"/>
     </ScalarVariable>
-    <!-- 49 --><ScalarVariable name="wheelset[4].crossLevel" valueReference="48" causality="output" variability="continuous" description="cross-level irregularity under wheelset 4 as the spectrum defines it (rad); not an input of RailVehicle, whose wheelsets have no roll">
+    <!-- 49 --><ScalarVariable name="wheelset[4].crossLevel" valueReference="48" causality="output" variability="continuous" description="cross-level irregularity under wheelset 4, an angle as the spectrum defines it (rad): the rails' height difference is 2 b times it; not an input of RailVehicle, whose wheelsets have no roll">
       <Real declaredType="Angle"/>
     </ScalarVariable>
     <!-- 50 --><ScalarVariable name="wheelset[1].base.az" valueReference="49" causality="input" variability="continuous" description="vertical rail acceleration (down) of the supporting structure under the moving wheelset 1 (e.g. a bridge's load[k].az), added">
