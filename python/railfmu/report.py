@@ -5,7 +5,8 @@ lambda = 0.01 m/s, epsilon = 0.01 N): the linear analysis, the speed sweep (resu
 DIR/sweep/), the downward and upward continuations in speed (and a downward one with twice the
 dwell, to show how much the boundary depends on it), the time histories at 230, 250 and
 270 km/h, and compares the paper's five conclusions with what was measured. Every number in the
-report is computed in the run that writes it.
+report is computed in the run that writes it, except the sweep speeds a resumed report takes over
+from an earlier run in DIR/sweep/ (same FMU, run length and parameters): the report says which.
 """
 from __future__ import annotations
 
