@@ -521,12 +521,14 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
 
 @dataclass
 class ReportData:
-    """What the report's text is written from, all measured in the run that writes it: the sweep
-    rows (by speed, failed cases left out) and the failed ones (speed, error), the continuation
-    branches and what they show (critical_check: the downward branch with twice the dwell), the linear analysis and its time-domain checks, the damping
-    curve, the paper's conclusions against the rows, the figures' paths, the wall times (s) and
-    the settings (durations s, speeds km/h, the kick, d m, the parameters and overrides SI, the
-    FMU's GUID)."""
+    """What the report's text is written from, all measured in the run that writes it (but the
+    resumed sweep rows, which settings['resumed'] counts): the sweep rows (by speed, failed cases
+    left out) and the failed ones (speed, error), the continuation branches and what they show
+    (critical_check: the downward branch with twice the dwell), the linear analysis and its
+    time-domain checks, the damping curve, the paper's conclusions against the rows, the
+    figures' paths, the wall times (s) and the settings (durations s, speeds km/h, the kick, d m,
+    the parameters and overrides SI, the FMU's GUID, and resumed: cases taken over from an
+    earlier run, total cases, their recorded elapsed_s summed, whether every one was recorded)."""
     sweep: np.ndarray
     failed: list
     down: np.ndarray
