@@ -1,42 +1,55 @@
-"""``python -m railfmu run``: one run of the vehicle on the paper's straight rigid track
-(railfmu.simulate), its CSV, figure and summary."""
+"""``railfmu run``: one run of the vehicle on the paper's straight rigid track
+(railfmu.analyses.single_run.run_to_csv), streamed to its CSV, with a figure and a summary."""
 from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 
-from ..analyses.metrics import summarize
-from ..core.results import write_csv
-from ..core.simulate import simulate
+from ..analyses.single_run import run_to_csv
 from ..plots import time_histories
-from .common import parse_set
+from .common import SPEED_IS_AN_OPTION, add_progress, output_dir, parse_set, positive, progress_on, speed_kmh
+
+
+def set_text(values: dict) -> str:
+    """The --set values as figure titles show them: 'mu=0.05, k0=2e+07' (SI), '' for none."""
+    return ", ".join(f"{k}={v:g}" for k, v in values.items())
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    res = simulate(speed_kmh=args.speed, duration=args.duration, output_interval=args.output_interval,
-                   start_values=parse_set(args.set))
-    csv = write_csv(res, out / "outputs.csv")
-    fig = time_histories(res, out / "time_histories.png", title=f"{args.speed:g} km/h")
-    s = summarize(res)
-    (out / "summary.json").write_text(json.dumps(dict(speed_kmh=args.speed, duration_s=args.duration, **s), indent=2))
-    print(f"speed                      {args.speed:g} km/h, {args.duration:g} s simulated")
-    print(f"max |q1|                   {s['max_abs_q1'] * 1e3:.3f} mm (whole run)")
-    print(f"max |q1|, rms q1           {s['max_abs_q1_window'] * 1e3:.3f} mm, {s['rms_q1_window'] * 1e3:.3f} mm (last {s['window_s']:g} s)")
+    sv = parse_set(args.set, reserved=SPEED_IS_AN_OPTION)
+    with output_dir(args.out) as out:
+        r = run_to_csv(out / "outputs.csv", args.speed, args.duration, args.output_interval, sv,
+                       progress=progress_on(args))
+        s = r.summary
+        summary = dict(speed_kmh=args.speed, duration_s=args.duration, output_interval_s=args.output_interval,
+                       set=sv, **s)
+        (out / "summary.json").write_text(json.dumps(summary, indent=2))
+        title = f"{args.speed:g} km/h" + (f"; {set_text(sv)}" if sv else "")
+        fig = time_histories(r.history, out / "time_histories.png", title=title)
+    print(f"speed                      {args.speed:g} km/h, {args.duration:g} s simulated"
+          + (f" ({set_text(sv)})" if sv else ""))
+    print(f"max |q1|                   {s['max_abs_q1_m'] * 1e3:.3f} mm (whole run)")
+    print(f"max |q1|, rms q1           {s['max_abs_q1_window_m'] * 1e3:.3f} mm, {s['rms_q1_window_m'] * 1e3:.3f} mm "
+          f"(last {s['window_s']:g} s)")
     print(f"flange contact             {'yes' if s['flange_contact'] else 'no'}")
     print(f"dominant snaking frequency {s['frequency_hz']:.3f} Hz (q1, last {s['window_s']:g} s)")
-    print(f"wrote {csv}, {fig}, {out / 'summary.json'}")
+    print(f"wrote {r.csv} (units in {r.units.name}), {fig}, {out / 'summary.json'}")
     return 0
 
 
 def add_run_command(sub) -> None:
     """Register the run subcommand on an argparse subparsers object."""
-    r = sub.add_parser("run", help="one run of the vehicle on straight rigid track")
-    r.add_argument("--speed", type=float, default=250.0, help="service speed [km/h] (default 250)")
-    r.add_argument("--duration", type=float, default=60.0, help="simulated time [s] (default 60)")
-    r.add_argument("--output-interval", type=float, default=0.01, help="output and communication interval [s]")
-    r.add_argument("--out", default="run", help="output directory")
-    r.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter or start value, SI units")
+    r = sub.add_parser("run", help="one run of the vehicle on straight rigid track",
+                       description="One run of the vehicle on the paper's straight rigid track: every output "
+                                   "streamed to OUT/outputs.csv as it is computed (units in outputs_units.csv), "
+                                   "the time histories in OUT/time_histories.png and the summary in "
+                                   "OUT/summary.json.")
+    r.add_argument("--speed", type=speed_kmh, default=250.0, help="service speed [km/h]")
+    r.add_argument("--duration", type=positive(float), default=60.0, help="simulated time [s]")
+    r.add_argument("--output-interval", type=positive(float), default=0.01,
+                   help="output and communication interval [s]")
+    r.add_argument("--out", default="run", help="output folder")
+    r.add_argument("--set", action="append", metavar="NAME=VALUE",
+                   help="parameter or start value, SI units (the speed: --speed)")
+    add_progress(r)
     r.set_defaults(func=cmd_run)

@@ -87,6 +87,21 @@ def default_outputs(path: Path | str | None = None) -> list[str]:
             if v.causality == "output" and not v.name.startswith("qdd[")]
 
 
+def all_outputs(path: Path | str | None = None) -> list[str]:
+    """Every output of the FMU (q, qd, qdd, the wheelset outputs, ...), in model-description order."""
+    return [v.name for v in read_interface(path).modelVariables if v.causality == "output"]
+
+
+def unit_of(variable) -> str:
+    """The unit of an fmpy ScalarVariable: its own, else its declared type's; '1' for none (a
+    count or a ratio)."""
+    unit = getattr(variable, "unit", None)
+    dt = getattr(variable, "declaredType", None)
+    if not unit and dt is not None:
+        unit = getattr(dt, "unit", None)
+    return unit or "1"
+
+
 def model_parameter(name: str, overrides: Mapping[str, float] | None = None, fmu: Path | str | None = None) -> float:
     """A parameter's value (SI): its override in `overrides`, else its start value."""
     if overrides and name in overrides:
