@@ -15,7 +15,6 @@ import math
 import multiprocessing
 import shutil
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping, Sequence
@@ -296,10 +295,16 @@ def _f(x: float, fmt: str = ".3f") -> str:
     return "-" if x is None or (isinstance(x, float) and not math.isfinite(x)) else format(x, fmt)
 
 
-def _retire_stale_sweep(d: Path, fmu: Path, duration: float, set_names: Sequence[str]) -> None:
-    """Move DIR/sweep aside (to sweep.previous) when it was made by another FMU build, with
-    another duration or over other parameters, so that the report never mixes its rows with this
-    run's (an interrupted report with the same settings resumes instead)."""
+class EarlierResults(ValueError):
+    """The output folder holds results of an earlier report made with other settings; they are
+    kept unless the caller asks to replace them (``force``)."""
+
+
+def _retire_stale_sweep(d: Path, fmu: Path, duration: float, set_names: Sequence[str], force: bool) -> None:
+    """Keep DIR/sweep when it was made with this FMU build, duration and parameters (an
+    interrupted report resumes from it). When it was made otherwise, refuse (EarlierResults),
+    or with `force` move it aside to sweep.previous (replacing an older sweep.previous), so that
+    the report never mixes its rows with this run's."""
     meta = d / META_NAME
     if not meta.exists():
         return
@@ -307,6 +312,10 @@ def _retire_stale_sweep(d: Path, fmu: Path, duration: float, set_names: Sequence
     if (old.get("fmu_sha256") == fmu_digest(fmu) and old.get("duration_s") == float(duration)
             and old.get("set_names") == list(set_names)):
         return
+    if not force:
+        raise EarlierResults(f"out: {d} holds the sweep of an earlier report made with another FMU build, duration "
+                             f"or parameters ({old.get('duration_s')} s, {old.get('set_names')}); it is kept: "
+                             "force moves it to sweep.previous; or use another output folder")
     prev = d.with_name(d.name + ".previous")
     if prev.exists():
         shutil.rmtree(prev)
@@ -317,14 +326,17 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
                 dwell: float = 60.0, up_dwell: float = 120.0, bottom_kmh: float = 60.0, step_kmh: float = 10.0,
                 fine_step_kmh: float = 2.0, workers: int | None = None, scheduler: str | None = None,
                 start_values: Mapping[str, float] | None = None, fmu: Path | str | None = None,
-                progress: bool = True) -> Path:
+                progress: bool = True, force: bool = False) -> Path:
     """Run every analysis and write DIR/report.md with its figures; returns the report's path.
 
     duration: simulated time per sweep speed (s; the paper: 1-3 minutes). speeds_kmh: the sweep.
     dwell / up_dwell: time per speed of the downward / upward continuation (s); the downward one
     is repeated with 2 * dwell. bottom_kmh: where the downward continuation ends; step_kmh its
     speed step, fine_step_kmh the step of the boundary refinement. workers / scheduler: as for
-    the sweep. start_values: parameter overrides (SI) for everything."""
+    the sweep. start_values: parameter overrides (SI) for everything. force: replace a finished
+    report in DIR and move aside a sweep made there with other settings; without it both are
+    kept and EarlierResults is raised before anything runs (an interrupted report, which has no
+    report.md yet, resumes its sweep)."""
     t_start = time.perf_counter()
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -333,6 +345,10 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
     speeds = [float(s) for s in speeds_kmh]
     if not speeds:
         raise ValueError("no sweep speeds")
+    if (out / "report.md").exists() and not force:
+        raise EarlierResults(f"out: {out} holds a finished report (report.md); it is kept: force "
+                             "replaces it; or use another output folder")
+    _retire_stale_sweep(out / "sweep", path, duration, list(sv), force)
     timing = {}
 
     def log(msg: str) -> None:
@@ -363,15 +379,17 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
     down_speeds = speed_grid(top, bottom_kmh, step_kmh)
     up_speeds = speed_grid(top, min(speeds), step_kmh)[::-1]
     check = dict(settings, dwell=2 * float(dwell), first_dwell=2 * float(dwell))
-    pool = ProcessPoolExecutor(max_workers=2, mp_context=multiprocessing.get_context("spawn"))
+    # a multiprocessing pool, not an executor: on an interruption or an error its workers are
+    # terminated at once instead of being waited for until their continuations end
+    pool = multiprocessing.get_context("spawn").Pool(2)
     t0 = time.perf_counter()
-    jobs = {"down": pool.submit(branch_job, "down", down_speeds, settings),
-            "up": pool.submit(branch_job, "up", up_speeds, settings),
-            "down_check": pool.submit(branch_job, "down", down_speeds, check)}
+    jobs = {"down": pool.apply_async(branch_job, ("down", down_speeds, settings)),
+            "up": pool.apply_async(branch_job, ("up", up_speeds, settings)),
+            "down_check": pool.apply_async(branch_job, ("down", down_speeds, check))}
+    finished = False
     try:
         # 3. the sweep
         t1 = time.perf_counter()
-        _retire_stale_sweep(out / "sweep", path, duration, list(sv))
         log(f"sweep: {len(speeds)} speeds x {duration:g} s -> {out / 'sweep'}")
         rows = sweep(speeds, out / "sweep", duration=duration, sets=dict(sv), workers=workers, scheduler=scheduler,
                      fmu=path, progress=progress)
@@ -387,10 +405,15 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
                             fmu=path, progress=False) for s in HISTORY_SPEEDS}
         timing["time histories"] = time.perf_counter() - t1
         log("continuations ...")
-        down, up, down_check = jobs["down"].result(), jobs["up"].result(), jobs["down_check"].result()
+        down, up, down_check = jobs["down"].get(), jobs["up"].get(), jobs["down_check"].get()
         timing["continuations (in parallel with the above)"] = time.perf_counter() - t0
+        finished = True
     finally:
-        pool.shutdown(wait=True, cancel_futures=True)
+        if finished:
+            pool.close()
+        else:
+            pool.terminate()
+        pool.join()
     for name, br in (("continuation_down.csv", down), ("continuation_up.csv", up),
                      ("continuation_down_2x_dwell.csv", down_check)):
         write_table(out / name, br)

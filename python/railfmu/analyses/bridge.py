@@ -9,6 +9,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from ..core.errors import ParameterError
 from ..core.fmu import WHEELSETS
 from ..core.units import KMH
 from ..cosim.trains import BRIDGE_RECORD, CosimResult, cosimulate, start_values_of
@@ -26,6 +27,9 @@ def deck_frequencies(bridge: Mapping[str, float] | None = None) -> np.ndarray:
     """Natural frequencies (Hz) of the Bridge FMU's vertical modes, with its start values
     overridden by `bridge` (SI)."""
     p = {**start_values_of("Bridge"), **(bridge or {})}
+    n = p["nModes"]
+    if not (isinstance(n, (int, float)) and math.isfinite(n) and n == int(n) and n >= 1):
+        raise ParameterError(f"nModes = {n!r} must be an integer >= 1 (sine modes per bending direction)", "nModes")
     return bridge_frequencies(float(p["L"]), float(p["EI_z"]), float(p["m"]), int(p["nModes"]))
 
 

@@ -49,6 +49,8 @@ from .sweep_table import (CSV_NAME, append_row, columns, prepare_dir, read_sweep
 
 #: track spectra a sweep can run on (TrackSpec names, without "none")
 TRACK_SPECTRA = ("low", "high")
+#: how long a sweep waits for a dask scheduler to answer before it refuses the address, s
+SCHEDULER_CONNECT_TIMEOUT = 5.0
 
 
 def case_key(speed_kmh: float, params: Mapping[str, float], seed: int | None = None) -> str:
@@ -203,7 +205,13 @@ def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
     out = Path(out)
     header = columns(set_names, track is not None)
     meta = settings_meta(duration, output_interval, window, set_names, path, track, H)
-    done = prepare_dir(out, meta, header, retry_failed)
+    client = _connect(scheduler) if scheduler else None      # refused before any file is written
+    try:
+        done = prepare_dir(out, meta, header, retry_failed)
+    except BaseException:
+        if client is not None:
+            client.close()
+        raise
     todo = [c for c in cases if c["case"] not in done]
     settings = dict(duration=float(duration), output_interval=float(output_interval), window=float(window))
     if track is not None:
@@ -217,7 +225,7 @@ def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
         with open(out / CSV_NAME, "a", newline="") as f:
             if todo:
                 runner = _run_dask if scheduler else _run_pool
-                for row in runner(todo, settings, path, workers if not scheduler else scheduler):
+                for row in runner(todo, settings, path, workers if client is None else client):
                     if row is None:
                         lost += 1
                     else:
@@ -227,6 +235,8 @@ def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
     finally:
         if bar is not None:
             bar.close()
+        if client is not None:
+            client.close()
     if lost:
         raise SweepIncomplete(f"{lost} case(s) did not finish because a worker was lost; run the sweep "
                               f"again with the same DIR to resume")
@@ -249,23 +259,29 @@ def _run_pool(todo: list[dict], settings: dict, path: Path, workers: int | None)
         ex.shutdown(wait=True, cancel_futures=True)
 
 
-def _run_dask(todo: list[dict], settings: dict, path: Path, address: str):
-    """Yield the rows of `todo` as the Dask cluster at `address` finishes them (None for a case
-    whose worker was lost)."""
+def _connect(address: str, timeout: float = SCHEDULER_CONNECT_TIMEOUT):
+    """A dask.distributed Client of the scheduler at `address`; ParameterError naming it when no
+    scheduler answers within `timeout` s."""
     try:
         # heavy, and needed only with a scheduler: imported when one is given
         from distributed import Client
-        from distributed import as_completed as dask_completed
     except ImportError:  # pragma: no cover - dask[distributed] is a dependency
         raise RuntimeError("a scheduler needs dask.distributed: pip install 'dask[distributed]'") from None
-    client = Client(address, set_as_default=False)
     try:
-        blob = client.scatter(Path(path).read_bytes(), broadcast=True)
-        futs = [client.submit(run_case, c, settings, blob, pure=False) for c in todo]
-        for fut in dask_completed(futs, loop=client.loop):
-            try:
-                yield fut.result()
-            except Exception:    # the task itself never raises (run_case records errors): a lost worker
-                yield None
-    finally:
-        client.close()
+        return Client(address, set_as_default=False, timeout=timeout)
+    except (OSError, TimeoutError, ValueError) as exc:
+        raise ParameterError(f"scheduler = {address!r}: no dask scheduler answered within {timeout:g} s "
+                             f"({type(exc).__name__}: {exc})", "scheduler") from None
+
+
+def _run_dask(todo: list[dict], settings: dict, path: Path, client):
+    """Yield the rows of `todo` as the Dask cluster of `client` (a distributed.Client, which the
+    caller closes) finishes them (None for a case whose worker was lost)."""
+    from distributed import as_completed as dask_completed   # loaded with the Client (_connect)
+    blob = client.scatter(Path(path).read_bytes(), broadcast=True)
+    futs = [client.submit(run_case, c, settings, blob, pure=False) for c in todo]
+    for fut in dask_completed(futs, loop=client.loop):
+        try:
+            yield fut.result()
+        except Exception:    # the task itself never raises (run_case records errors): a lost worker
+            yield None

@@ -6,7 +6,6 @@ Library errors become one ``error:`` line on stderr and exit status 2 (3: a swee
 130: interrupted); warnings print as one ``warning:`` line, without a source line."""
 from __future__ import annotations
 
-import argparse
 import sys
 import warnings
 from pathlib import Path
@@ -14,7 +13,7 @@ from pathlib import Path
 from ..analyses.sweep import SweepIncomplete
 from ..core import __version__
 from ..core.errors import SimulationError
-from .common import EXIT_CODES, HelpFormatter, UsageError, parse_set
+from .common import Parser, UsageError, parse_set
 from .coupled import add_cosim_commands
 from .run import add_run_command
 from .stability import add_stability_commands
@@ -30,25 +29,15 @@ def prog_name(argv0: str | None = None) -> str:
     return name
 
 
-def build_parser(prog: str | None = None) -> argparse.ArgumentParser:
+def build_parser(prog: str | None = None) -> Parser:
     """The parser of every command, with `prog` (default prog_name()) in its usage lines."""
-    p = argparse.ArgumentParser(prog=prog or prog_name(), description=__doc__.split("\n\n")[0],
-                                epilog=EXIT_CODES, formatter_class=HelpFormatter)
+    p = Parser(prog=prog or prog_name(), description=__doc__.split("\n\n")[0])
     p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
-    sub = p.add_subparsers(dest="command", required=True, parser_class=_SubParser)
+    sub = p.add_subparsers(dest="command", required=True, parser_class=Parser)
     add_run_command(sub)
     add_cosim_commands(sub)
     add_stability_commands(sub)
     return p
-
-
-class _SubParser(argparse.ArgumentParser):
-    """Every subcommand's parser: defaults shown in --help, the exit codes as its epilog."""
-
-    def __init__(self, *args, **kwargs):
-        kwargs.setdefault("formatter_class", HelpFormatter)
-        kwargs.setdefault("epilog", EXIT_CODES)
-        super().__init__(*args, **kwargs)
 
 
 def _warning_line(message, category, filename, lineno, line=None) -> str:

@@ -25,6 +25,19 @@ class UsageError(ValueError):
     """A command-line argument that cannot be used; the message names the option."""
 
 
+class Parser(argparse.ArgumentParser):
+    """An argparse parser whose usage errors are one ``error:`` line (exit 2), as every other
+    refusal of the command line; defaults are shown in --help and the exit codes are its epilog."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("formatter_class", HelpFormatter)
+        kwargs.setdefault("epilog", EXIT_CODES)
+        super().__init__(*args, **kwargs)
+
+    def error(self, message: str):
+        self.exit(2, f"error: {self.prog}: {message} (see {self.prog} --help)\n")
+
+
 class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
     """--help with every option's default, except where there is none to show (None, a flag
     that is off, or a help text that already explains it)."""
@@ -186,7 +199,8 @@ def parse_seeds(text: str, flag: str = "--seeds") -> list[int]:
 def add_seeds(p: argparse.ArgumentParser, many: bool, default_help: str) -> None:
     """--seed and --seeds, the same option in every command (SEEDS: '3', '1-20', '1,4,9'); a
     command that runs one track takes one seed."""
-    p.add_argument("--seeds", "--seed", dest="seeds", default=None, metavar="SEEDS",
+    flags = ("--seeds", "--seed") if many else ("--seed", "--seeds")
+    p.add_argument(*flags, dest="seeds", default=None, metavar="SEEDS" if many else "SEED",
                    help=("seeds of the track irregularities, each a separate case: '1-20', '1,4,9'"
                          if many else "seed of the track irregularities (--seed and --seeds are the same)")
                         + f" ({default_help})")
@@ -236,18 +250,25 @@ def _check_writable(d: Path, flag: str, shown: Path) -> None:
     os.unlink(probe)
 
 
+def _refuse_file_in_the_way(p: Path, flag: str, shown: Path) -> Path:
+    """The nearest existing folder of `p` (itself or a parent); UsageError when a file is in the way."""
+    if p.exists() and not p.is_dir():
+        raise UsageError(f"{flag} {shown}: {'is a file' if p == shown else f'{p} is a file'}, not a folder")
+    base = _first_existing(p)
+    if not base.is_dir():
+        raise UsageError(f"{flag} {shown}: {base} is a file, not a folder")
+    return base
+
+
 @contextmanager
-def output_dir(path: str | Path, flag: str = "--out") -> Iterator[Path]:
+def output_dir(path: str | Path, flag: str = "--out", shown: Path | None = None) -> Iterator[Path]:
     """The output folder `path`, created if need be and checked writable before anything is
     computed (UsageError naming `flag` when it is a file, lies under a file or cannot be written).
     When the body raises, the folders this call created are removed again if they are still empty,
     so that a refused run leaves nothing behind; what was written is kept."""
     p = Path(path)
-    if p.exists() and not p.is_dir():
-        raise UsageError(f"{flag} {p}: is a file, not a folder")
-    base = _first_existing(p)
-    if not base.is_dir():
-        raise UsageError(f"{flag} {p}: {base} is a file, not a folder")
+    shown = p if shown is None else shown
+    base = _refuse_file_in_the_way(p, flag, shown)
     created: list[Path] = []
     q = p
     while q != base:
@@ -255,10 +276,10 @@ def output_dir(path: str | Path, flag: str = "--out") -> Iterator[Path]:
         q = q.parent
     try:
         if created:
-            _check_writable(base, flag, p)
+            _check_writable(base, flag, shown)
             p.mkdir(parents=True)
         else:
-            _check_writable(p, flag, p)
+            _check_writable(p, flag, shown)
         yield p
     except BaseException:
         remove_if_empty(created)
@@ -272,7 +293,7 @@ def output_file(path: str | Path, flag: str = "--out") -> Iterator[Path]:
     p = Path(path)
     if p.is_dir():
         raise UsageError(f"{flag} {p}: is a folder, give a file name")
-    with output_dir(p.parent if str(p.parent) else Path("."), flag):
+    with output_dir(p.parent, flag, shown=p):
         yield p
 
 
@@ -294,6 +315,6 @@ def check_free(path: Path, flag: str, force: bool, what: str) -> None:
                          "give --force to replace it, or another --out")
 
 
-__all__ = ["EXIT_CODES", "UsageError", "HelpFormatter", "parse_set", "SPEED_IS_AN_OPTION", "positive",
+__all__ = ["EXIT_CODES", "UsageError", "Parser", "HelpFormatter", "parse_set", "SPEED_IS_AN_OPTION", "positive",
            "non_negative", "speed_kmh", "add_speed_range", "speed_range", "parse_seeds", "add_seeds", "one_seed",
            "add_progress", "progress_on", "output_dir", "output_file", "remove_if_empty", "check_free"]

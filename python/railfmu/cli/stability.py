@@ -14,20 +14,9 @@ from ..analyses.continuation import Kick, nonlinear_analysis
 from ..analyses.linear import linear_critical_speed
 from ..analyses.sweep import sweep
 from ..analyses.sweep_table import CSV_NAME, write_table
-from ..core.validation import speed_grid
-from ..report import make_report
-from .common import UsageError, parse_set, positive
-
-
-def sweep_speeds(from_kmh: float, to_kmh: float, step_kmh: float) -> list[float]:
-    """--from, --to, --step to the sweep's speeds (km/h, ascending, --to included when the steps
-    land on it)."""
-    for flag, x in (("--from", from_kmh), ("--to", to_kmh)):
-        if not math.isfinite(x):
-            raise UsageError(f"{flag} {x!r} is not a finite number")
-    if not (0 < from_kmh <= to_kmh):
-        raise UsageError(f"need 0 < from <= to (got --from {from_kmh:g}, --to {to_kmh:g} km/h)")
-    return speed_grid(from_kmh, to_kmh, step_kmh, include_end=False)
+from ..report import EarlierResults, make_report
+from .common import (UsageError, add_progress, add_seeds, add_speed_range, output_dir, parse_seeds, parse_set,
+                     positive, progress_on, speed_range)
 
 
 def parse_grid(items: Sequence[str] | None) -> dict[str, list[float]]:
@@ -42,7 +31,7 @@ def parse_grid(items: Sequence[str] | None) -> dict[str, list[float]]:
         if not k:
             raise UsageError(f"--set {item!r}: empty name")
         if k in ("v", "speed_kmh"):
-            raise UsageError(f"--set {item!r}: the speed is swept with --from/--to/--step")
+            raise UsageError(f"--set {item!r}: the speeds are given with --speeds (or --from/--to/--step), in km/h")
         vals = []
         for part in v.split(","):
             try:
@@ -56,38 +45,30 @@ def parse_grid(items: Sequence[str] | None) -> dict[str, list[float]]:
     return out
 
 
-def parse_seeds(text: str) -> list[int]:
-    """``--seeds`` text to seeds: '1-20', '1,4,9' or a mix ('1-3,10'); each an integer >= 0."""
-    out: list[int] = []
-    for part in (text or "").split(","):
-        m = re.fullmatch(r"\s*(\d+)\s*(?:-\s*(\d+)\s*)?", part)
-        if not m or (m.group(2) is not None and int(m.group(2)) < int(m.group(1))):
-            raise UsageError(f"--seeds {text!r}: {part.strip()!r} is not a seed or a range of seeds (e.g. 1-20)")
-        lo = int(m.group(1))
-        hi = int(m.group(2)) if m.group(2) is not None else lo
-        if hi - lo > 100000:
-            raise UsageError(f"--seeds {text!r}: {hi - lo + 1} seeds is too many")
-        out.extend(range(lo, hi + 1))
-    for s in out:
-        if not 0 <= s <= 2147483647:
-            raise UsageError(f"--seeds {text!r}: seed {s} is outside [0, 2147483647]")
-    if len(out) > 100000:
-        raise UsageError(f"--seeds {text!r}: {len(out)} seeds is too many")
-    return list(dict.fromkeys(out))
+def _refuse_workers_with_scheduler(args: argparse.Namespace) -> None:
+    if args.workers is not None and args.scheduler:
+        raise UsageError("--workers with --scheduler: the cluster's workers run the cases, give one of them")
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    speeds = sweep_speeds(args.from_kmh, args.to_kmh, args.step)
+    speeds = speed_range(args)
     seeds = parse_seeds(args.seeds) if args.seeds is not None else None
-    try:
-        rows = sweep(speeds, args.out, duration=args.duration, sets=parse_grid(args.set), workers=args.workers,
-                     scheduler=args.scheduler, window=args.window, output_interval=args.output_interval,
-                     progress=not args.no_progress, retry_failed=args.retry_failed, track=args.track,
-                     seeds=seeds, H=args.H)
-    except KeyboardInterrupt:
-        print(f"\ninterrupted; the finished rows are in {Path(args.out) / CSV_NAME}: run the same command to resume",
-              file=sys.stderr)
-        return 130
+    _refuse_workers_with_scheduler(args)
+    if args.track is None:
+        for flag, given in (("--H", args.H is not None), ("--seeds", seeds is not None)):
+            if given:
+                raise UsageError(f"sweep {flag} without --track: it belongs to the irregular track's co-simulation")
+    extra = {} if args.H is None else dict(H=args.H)
+    with output_dir(args.out) as out:
+        try:
+            rows = sweep(speeds, out, duration=args.duration, sets=parse_grid(args.set), workers=args.workers,
+                         scheduler=args.scheduler, window=args.window, output_interval=args.output_interval,
+                         progress=progress_on(args), retry_failed=args.retry_failed, track=args.track,
+                         seeds=seeds, **extra)
+        except KeyboardInterrupt:
+            print(f"\ninterrupted; the finished rows are in {out / CSV_NAME}: run the same command to resume",
+                  file=sys.stderr)
+            return 130
     order = sorted(range(len(rows)), key=lambda k: (rows["case"][k].split(";")[1:], rows["speed_kmh"][k]))
     track = "Wz_lateral" in (rows.dtype.names or ())
     print(f"{'case':<40} {'motion':<9} {'max|q1| mm':>10} {'f Hz':>6} {'flange':>6}"
@@ -106,6 +87,15 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 def cmd_stability(args: argparse.Namespace) -> int:
     sv = parse_set(args.set)
+    if args.out is not None and not args.nonlinear:
+        raise UsageError("stability --out without --nonlinear: only the continuations write files")
+    if args.out is None:
+        return _stability(args, sv, None)
+    with output_dir(args.out) as out:       # checked writable before the continuations compute
+        return _stability(args, sv, out)
+
+
+def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
     lc = linear_critical_speed(sv)
     print(f"linear critical speed  {lc.speed_kmh:.2f} km/h")
     print(f"hunting frequency      {lc.frequency_hz:.3f} Hz (eigenvalue {lc.eigenvalue.real:+.2e} "
@@ -125,9 +115,7 @@ def cmd_stability(args: argparse.Namespace) -> int:
     print(f"\nnonlinear critical speed {fmt(c.speed_kmh)} km/h (hunting gone at {fmt(c.down_first_quiet)} km/h)")
     print(f"upward onset             {fmt(c.up_onset)} km/h (straight running at {fmt(c.up_last_quiet)} km/h)")
     print(f"hysteresis               {fmt(c.hysteresis_kmh)} km/h")
-    if args.out:
-        out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
+    if out is not None:
         write_table(out / "continuation_down.csv", na.down)
         write_table(out / "continuation_up.csv", na.up)
         print(f"wrote {out / 'continuation_down.csv'}, {out / 'continuation_up.csv'}")
@@ -135,10 +123,16 @@ def cmd_stability(args: argparse.Namespace) -> int:
 
 
 def cmd_report(args: argparse.Namespace) -> int:
-    speeds = sweep_speeds(args.from_kmh, args.to_kmh, args.step)
-    path = make_report(args.out, duration=args.duration, speeds_kmh=speeds, dwell=args.dwell, up_dwell=args.up_dwell,
-                       bottom_kmh=args.bottom, workers=args.workers, scheduler=args.scheduler,
-                       start_values=parse_set(args.set), progress=not args.no_progress)
+    speeds = speed_range(args)
+    _refuse_workers_with_scheduler(args)
+    with output_dir(args.out) as out:
+        try:
+            path = make_report(out, duration=args.duration, speeds_kmh=speeds, dwell=args.dwell,
+                               up_dwell=args.up_dwell, bottom_kmh=args.bottom, workers=args.workers,
+                               scheduler=args.scheduler, start_values=parse_set(args.set),
+                               progress=progress_on(args), force=args.force)
+        except EarlierResults as exc:
+            raise UsageError(f"{exc} (--force)") from None
     print(f"report: {path.resolve()}")
     return 0
 
@@ -148,9 +142,7 @@ def add_stability_commands(sub) -> None:
     s = sub.add_parser("sweep", help="run the vehicle at many speeds (x parameters), one CSV row per case",
                        description="Speed sweep: one row per speed x --set combination in OUT/sweep.csv, written as "
                                    "each case finishes; rerun with the same --out to resume.")
-    s.add_argument("--from", dest="from_kmh", type=float, default=160.0, help="lowest speed [km/h] (default 160)")
-    s.add_argument("--to", dest="to_kmh", type=float, default=300.0, help="highest speed [km/h] (default 300)")
-    s.add_argument("--step", type=positive(float), default=10.0, help="speed step [km/h] (default 10)")
+    add_speed_range(s, "speeds", "160:300:10")
     s.add_argument("--duration", type=positive(float), default=60.0, help="simulated time per case [s] (default 60)")
     s.add_argument("--out", required=True, help="output directory (holds sweep.csv and sweep.json)")
     s.add_argument("--workers", type=positive(int), default=None, help="local worker processes (default: CPU count)")
@@ -163,12 +155,11 @@ def add_stability_commands(sub) -> None:
     s.add_argument("--track", choices=["low", "high"], default=None,
                    help="run on irregular track (German high-speed spectrum, low or high disturbance) instead of "
                         "the paper's rigid track; adds the ride and safety columns")
-    s.add_argument("--seeds", default=None, metavar="SEEDS",
-                   help="track seeds, each a separate case: '1-20', '1,4,9' (default 1; needs --track)")
-    s.add_argument("--H", type=positive(float), default=1e-3,
-                   help="communication step with the Track FMU [s] (default 0.001; --track only)")
+    add_seeds(s, many=True, default_help="default 1; needs --track")
+    s.add_argument("--H", type=positive(float), default=None,
+                   help="communication step with the Track FMU [s] (default 0.001; needs --track)")
     s.add_argument("--retry-failed", action="store_true", help="run the cases that failed before again")
-    s.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_progress(s)
     s.set_defaults(func=cmd_sweep)
 
     t = sub.add_parser("stability", help="linear critical speed (and the nonlinear continuation)",
@@ -185,7 +176,7 @@ def add_stability_commands(sub) -> None:
     t.add_argument("--dwell", type=positive(float), default=60.0, help="time per speed, downward [s] (default 60)")
     t.add_argument("--up-dwell", type=positive(float), default=120.0, help="time per speed, upward [s] (default 120)")
     t.add_argument("--kick", type=positive(float), default=2e-4, help="upward disturbance: rail misalignment [m] (default 2e-4)")
-    t.add_argument("--out", default=None, help="directory for the continuation CSVs")
+    t.add_argument("--out", default=None, help="folder for the continuation CSVs (with --nonlinear)")
     t.set_defaults(func=cmd_stability)
 
     r = sub.add_parser("report", help="the stability report with the paper's settings (OUT/report.md)",
@@ -193,14 +184,14 @@ def add_stability_commands(sub) -> None:
                                    "OUT/report.md with its figures.")
     r.add_argument("--out", required=True, help="output directory")
     r.add_argument("--duration", type=positive(float), default=180.0, help="simulated time per sweep speed [s] (default 180)")
-    r.add_argument("--from", dest="from_kmh", type=float, default=160.0, help="lowest sweep speed [km/h] (default 160)")
-    r.add_argument("--to", dest="to_kmh", type=float, default=300.0, help="highest sweep speed [km/h] (default 300)")
-    r.add_argument("--step", type=positive(float), default=10.0, help="sweep speed step [km/h] (default 10)")
+    add_speed_range(r, "sweep speeds", "160:300:10")
     r.add_argument("--dwell", type=positive(float), default=60.0, help="downward continuation time per speed [s] (default 60)")
     r.add_argument("--up-dwell", type=positive(float), default=120.0, help="upward continuation time per speed [s] (default 120)")
     r.add_argument("--bottom", type=positive(float), default=60.0, help="lowest downward speed [km/h] (default 60)")
     r.add_argument("--workers", type=positive(int), default=None, help="local worker processes for the sweep")
     r.add_argument("--scheduler", default=None, metavar="ADDRESS", help="dask.distributed scheduler for the sweep")
     r.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter override, SI units")
-    r.add_argument("--no-progress", action="store_true", help="no progress output")
+    add_progress(r)
+    r.add_argument("--force", action="store_true",
+                   help="replace the results of an earlier report in OUT made with other settings (else refused)")
     r.set_defaults(func=cmd_report)

@@ -10,6 +10,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from ..core.errors import ParameterError
 from ..core.fmu import N_WHEELSETS, WHEELSETS, read_interface
 from ..core.instance import FMI2Instance, Instance, open_instance
 from ..core.units import KMH
@@ -18,6 +19,9 @@ from .master import CouplingError, CouplingWarning, Variable
 
 #: rail motion components, as the vehicle names its inputs
 RAIL = ("y", "z", "vy", "vz")
+#: a profile's alignment or level (m) at which it is refused: 1 m is no track irregularity, but
+#: the likely sign of millimetres given where metres are meant
+MAX_IRREGULARITY = 1.0
 
 
 class FMUComponent:
@@ -97,6 +101,10 @@ class ProfileComponent:
             col = np.asarray(col, float)
             if col.shape != s.shape or not np.all(np.isfinite(col)):
                 raise ValueError(f"{source}: column {key} must have {len(s)} finite values")
+            if key != "crossLevel" and np.max(np.abs(col)) >= MAX_IRREGULARITY:
+                raise ParameterError(f"{source}: column {key} reaches {np.max(np.abs(col)):g} m; an irregularity "
+                                     f"of {MAX_IRREGULARITY:g} m or more is likely given in mm: the profile is in m",
+                                     key)
             self.splines[key] = CubicSpline(s, col)
         self.name, self.source, self.speed = name, source, float(speed)
         self._data = (s, cols["alignment"], cols["level"], cols["crossLevel"])
@@ -118,14 +126,22 @@ class ProfileComponent:
         path = Path(path)
         if not path.exists():
             raise FileNotFoundError(f"track profile {path} does not exist")
+        if path.is_dir():
+            raise ValueError(f"track profile {path} is a folder, not a CSV file")
+        if not path.read_text(encoding="utf-8", errors="replace").strip():
+            raise ValueError(f"track profile {path} is empty: it needs a header row (s, alignment, level) and "
+                             "at least 4 rows")
         try:
-            data = np.genfromtxt(path, delimiter=",", names=True, dtype=float, encoding="utf-8")
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")          # numpy's "Empty input file": refused below
+                data = np.genfromtxt(path, delimiter=",", names=True, dtype=float, encoding="utf-8")
         except ValueError as exc:
             raise ValueError(f"{path}: cannot read as CSV with a header row: {exc}") from None
         names = data.dtype.names or ()
         missing = [c for c in ("s", "alignment", "level") if c not in names]
         if missing:
             raise ValueError(f"{path}: missing column(s) {', '.join(missing)} (has: {', '.join(names) or 'none'})")
+        data = np.atleast_1d(data)          # a one-row file reads as a 0-d array
         return cls(name, data["s"], data["alignment"], data["level"],
                    data["crossLevel"] if "crossLevel" in names else None, speed=speed, source=str(path))
 
