@@ -14,6 +14,7 @@ import json
 import math
 import multiprocessing
 import shutil
+import signal
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -322,6 +323,12 @@ def _retire_stale_sweep(d: Path, fmu: Path, duration: float, set_names: Sequence
     d.rename(prev)
 
 
+def _leave_interrupts_to_the_parent() -> None:
+    """A continuation worker ignores SIGINT (Ctrl-C reaches the whole process group): the report's
+    process ends the workers itself, without a traceback from each."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[float] = PAPER_SPEEDS,
                 dwell: float = 60.0, up_dwell: float = 120.0, bottom_kmh: float = 60.0, step_kmh: float = 10.0,
                 fine_step_kmh: float = 2.0, workers: int | None = None, scheduler: str | None = None,
@@ -381,7 +388,7 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
     check = dict(settings, dwell=2 * float(dwell), first_dwell=2 * float(dwell))
     # a multiprocessing pool, not an executor: on an interruption or an error its workers are
     # terminated at once instead of being waited for until their continuations end
-    pool = multiprocessing.get_context("spawn").Pool(2)
+    pool = multiprocessing.get_context("spawn").Pool(2, initializer=_leave_interrupts_to_the_parent)
     t0 = time.perf_counter()
     jobs = {"down": pool.apply_async(branch_job, ("down", down_speeds, settings)),
             "up": pool.apply_async(branch_job, ("up", up_speeds, settings)),
