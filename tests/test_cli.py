@@ -89,7 +89,7 @@ REFUSALS = [
     (["run", "--duration", "-1"], "--duration"),
     (["bridge", "--vehicles", "1", "--set-bridge", "nModes=0"], "nModes"),
     (["bridge", "--vehicles", "1", "--speed", "200", "--speeds", "200:300:50"], "--speed"),
-    (["bridge", "--vehicles", "1", "--speeds", "300:200:10"], "FROM <= TO"),
+    (["bridge", "--vehicles", "1", "--speeds", "300:200:10"], "from <= to"),
     (["bridge", "--vehicles", "1", "--from", "200"], "--to"),
     (["bridge", "--vehicles", "1", "--track", "low", "--seeds", "1-3"], "one seed"),
     (["bridge", "--vehicles", "1", "--seed", "4"], "--seed"),
@@ -99,7 +99,7 @@ REFUSALS = [
     (["sweep", "--duration", "20", "--seed", "3"], "--seeds"),
     (["sweep", "--duration", "20", "--workers", "2", "--scheduler", "tcp://127.0.0.1:9"], "--workers"),
     (["sweep", "--duration", "20", "--speeds", "160:200:10", "--from", "160"], "--speeds"),
-    (["sweep", "--duration", "20", "--from", "300", "--to", "200"], "FROM <= TO"),
+    (["sweep", "--duration", "20", "--from", "300", "--to", "200"], "from <= to"),
     (["sweep", "--duration", "20", "--set", "v=50"], "--speeds"),
     (["report", "--duration", "20", "--workers", "1", "--scheduler", "tcp://127.0.0.1:9"], "--workers"),
     (["stability", "--out", "{out}"], "--nonlinear"),
@@ -220,6 +220,11 @@ def test_help_shows_defaults_and_exit_codes_and_the_scripts_own_name(capsys):
         assert default in text and "exit status:" in text and "2 a usage error" in text
 
 
+def test_speed_errors_of_the_library_speak_km_h():
+    with pytest.raises(ValueError, match=r"speed_kmh = 1000000.0 km/h must lie in \[0, 720\] km/h"):
+        simulate(1e6, 0.1)
+
+
 def test_version_and_usage_line_of_the_installed_name():
     code = "import sys; sys.argv[0] = '/usr/bin/railfmu'; from railfmu.cli import main; sys.exit(main())"
     r = subprocess.run([sys.executable, "-c", code, "--version"], env=_env(), capture_output=True, text=True)
@@ -268,7 +273,8 @@ def test_streamed_summary_equals_the_in_memory_one_and_its_history_is_bounded(tm
         assert np.array_equal(r.history[name], res[name][k])
 
 
-def test_an_interrupted_run_keeps_its_rows_and_says_so(tmp_path, vehicle_fmu):
+@pytest.mark.parametrize("sig,status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)], ids=["SIGINT", "SIGTERM"])
+def test_an_interrupted_run_keeps_its_rows_and_says_so(tmp_path, vehicle_fmu, sig, status):
     out = tmp_path / "run"
     p = subprocess.Popen([sys.executable, "-m", "railfmu", "run", "--duration", "3000", "--out", str(out)],
                          env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -276,11 +282,11 @@ def test_an_interrupted_run_keeps_its_rows_and_says_so(tmp_path, vehicle_fmu):
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and (not csv_path.exists() or csv_path.stat().st_size < 100000):
         time.sleep(0.2)
-    p.send_signal(signal.SIGINT)
+    p.send_signal(sig)
     t0 = time.monotonic()
     _, err = p.communicate(timeout=60)
-    assert p.returncode == 130 and time.monotonic() - t0 < 30
-    assert "interrupted" in _one_error_line(err)
+    assert p.returncode == status and time.monotonic() - t0 < 30
+    assert "kept" in _one_error_line(err)
     data = read_csv(csv_path)                  # every written line complete
     assert len(data) > 100 and np.all(np.diff(data["time"]) > 0)
 

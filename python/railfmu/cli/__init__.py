@@ -6,14 +6,16 @@ Library errors become one ``error:`` line on stderr and exit status 2 (3: a swee
 130: interrupted); warnings print as one ``warning:`` line, without a source line."""
 from __future__ import annotations
 
+import signal
 import sys
+import threading
 import warnings
 from pathlib import Path
 
 from ..analyses.sweep import SweepIncomplete
 from ..core import __version__
 from ..core.errors import SimulationError
-from .common import Parser, UsageError, parse_set
+from .common import Parser, Terminated, UsageError, parse_set, raise_terminated
 from .coupled import add_cosim_commands
 from .run import add_run_command
 from .stability import add_stability_commands
@@ -49,8 +51,13 @@ def main(argv: list[str] | None = None) -> int:
     """Run one command; returns its exit status (EXIT_CODES)."""
     warnings.formatwarning = _warning_line
     args = build_parser().parse_args(argv)
+    in_main = threading.current_thread() is threading.main_thread()     # signal handlers live there only
+    previous = signal.signal(signal.SIGTERM, raise_terminated) if in_main else None
     try:
         return args.func(args)
+    except Terminated:
+        print("\nerror: terminated (SIGTERM); what was finished is kept", file=sys.stderr)
+        return 143
     except KeyboardInterrupt:
         print("\nerror: interrupted; what was finished is kept", file=sys.stderr)
         return 130
@@ -60,6 +67,9 @@ def main(argv: list[str] | None = None) -> int:
     except (ValueError, SimulationError, OSError) as exc:
         print(f"error: {_one_line(exc)}", file=sys.stderr)
         return 2
+    finally:
+        if in_main:
+            signal.signal(signal.SIGTERM, previous)
 
 
 def _one_line(exc: BaseException) -> str:

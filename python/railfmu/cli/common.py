@@ -18,7 +18,17 @@ from ..core.validation import MAX_SPEED_KMH, speed_grid
 #: the exit codes of every command, as --help states them
 EXIT_CODES = ("exit status: 0 done; 1 done, but some cases failed (sweep); 2 a usage error or refused input "
               "(one 'error:' line on stderr); 3 a sweep lost a worker (rerun to resume); 130 interrupted "
-              "(Ctrl-C; what was finished is kept)")
+              "(Ctrl-C; what was finished is kept), 143 terminated (SIGTERM; the same)")
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (a batch system ending the job), raised in the main thread as Ctrl-C's
+    KeyboardInterrupt is, so that the same clean-up runs; exit status 143."""
+
+
+def raise_terminated(signum, frame) -> None:
+    """The SIGTERM handler of the command line."""
+    raise Terminated()
 
 
 class UsageError(ValueError):
@@ -160,7 +170,7 @@ def speed_range(args: argparse.Namespace) -> list[float] | None:
         if not (math.isfinite(x) and 0 < x <= MAX_SPEED_KMH):
             raise UsageError(f"{shown}: speed {x:g} km/h must lie in (0, {MAX_SPEED_KMH:g}] km/h")
     if not lo <= hi:
-        raise UsageError(f"{shown}: need FROM <= TO (got {lo:g} > {hi:g} km/h)")
+        raise UsageError(f"{shown}: need from <= to (got {lo:g} > {hi:g} km/h)")
     if not (math.isfinite(step) and step > 0):
         raise UsageError(f"{shown}: the step {step:g} km/h must be > 0")
     return speed_grid(lo, hi, step, include_end=False)
@@ -315,6 +325,6 @@ def check_free(path: Path, flag: str, force: bool, what: str) -> None:
                          "give --force to replace it, or another --out")
 
 
-__all__ = ["EXIT_CODES", "UsageError", "Parser", "HelpFormatter", "parse_set", "SPEED_IS_AN_OPTION", "positive",
+__all__ = ["EXIT_CODES", "Terminated", "raise_terminated", "UsageError", "Parser", "HelpFormatter", "parse_set", "SPEED_IS_AN_OPTION", "positive",
            "non_negative", "speed_kmh", "add_speed_range", "speed_range", "parse_seeds", "add_seeds", "one_seed",
            "add_progress", "progress_on", "output_dir", "output_file", "remove_if_empty", "check_free"]

@@ -15,7 +15,7 @@ from ..analyses.linear import linear_critical_speed
 from ..analyses.sweep import sweep
 from ..analyses.sweep_table import CSV_NAME, write_table
 from ..report import EarlierResults, make_report
-from .common import (UsageError, add_progress, add_seeds, add_speed_range, output_dir, parse_seeds, parse_set,
+from .common import (Terminated, UsageError, add_progress, add_seeds, add_speed_range, output_dir, parse_seeds, parse_set,
                      positive, progress_on, speed_range)
 
 
@@ -65,10 +65,10 @@ def cmd_sweep(args: argparse.Namespace) -> int:
                          scheduler=args.scheduler, window=args.window, output_interval=args.output_interval,
                          progress=progress_on(args), retry_failed=args.retry_failed, track=args.track,
                          seeds=seeds, **extra)
-        except KeyboardInterrupt:
-            print(f"\ninterrupted; the finished rows are in {out / CSV_NAME}: run the same command to resume",
+        except KeyboardInterrupt as exc:
+            print(f"\nerror: interrupted; the finished rows are in {out / CSV_NAME}: run the same command to resume",
                   file=sys.stderr)
-            return 130
+            return 143 if isinstance(exc, Terminated) else 130
     order = sorted(range(len(rows)), key=lambda k: (rows["case"][k].split(";")[1:], rows["speed_kmh"][k]))
     track = "Wz_lateral" in (rows.dtype.names or ())
     print(f"{'case':<40} {'motion':<9} {'max|q1| mm':>10} {'f Hz':>6} {'flange':>6}"

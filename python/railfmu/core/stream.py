@@ -26,7 +26,7 @@ from .fmu import default_outputs, resolve
 from .instance import FMI2Instance
 from .results import CSV_FORMAT
 from .units import KMH
-from .validation import non_negative, positive_int, whole_steps
+from .validation import positive_int, speed_kmh_value, whole_steps
 
 
 def iter_blocks(speed_kmh: float = 250.0, duration: float = 60.0, output_interval: float = 0.01,
@@ -41,7 +41,7 @@ def iter_blocks(speed_kmh: float = 250.0, duration: float = 60.0, output_interva
     The block is a fresh array each time (the caller may keep it). Raises ValueError
     (ParameterError) for bad arguments and SimulationError when the FMU fails (with its last log
     lines); the samples finished before a failure are yielded first."""
-    speed = non_negative("speed_kmh", speed_kmh, "km/h")
+    speed = speed_kmh_value("speed_kmh", speed_kmh)
     steps = whole_steps(duration, output_interval)
     positive_int("block_rows", block_rows)
     path = resolve(fmu)

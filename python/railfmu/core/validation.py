@@ -49,6 +49,16 @@ def non_negative(name: str, x, unit: str = "") -> float:
     return float(x)
 
 
+def speed_kmh_value(name: str, x, allow_zero: bool = True) -> float:
+    """A service speed in km/h as a float; ParameterError in km/h (the unit it was given in, not
+    the FMU's m/s) unless it is finite and in [0, MAX_SPEED_KMH] (0 excluded without allow_zero)."""
+    lo_ok = (lambda v: v >= 0) if allow_zero else (lambda v: v > 0)
+    if not (_number(x) and math.isfinite(x) and lo_ok(x) and x <= MAX_SPEED_KMH):
+        raise ParameterError(f"{_with_unit(name, x, 'km/h')} must lie in {'[' if allow_zero else '('}0, "
+                             f"{MAX_SPEED_KMH:g}] km/h", name)
+    return float(x)
+
+
 def positive_int(name: str, x) -> int:
     """`x` as an int; ParameterError unless it is an integer >= 1 (not a bool)."""
     if isinstance(x, bool) or not isinstance(x, numbers.Integral) or x < 1:

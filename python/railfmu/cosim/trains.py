@@ -20,7 +20,7 @@ import numpy as np
 
 from ..core.fmu import N_WHEELSETS, WHEELSETS, fmu_path, start_values
 from ..core.units import KMH
-from ..core.validation import finite, non_negative, positive, positive_int
+from ..core.validation import finite, non_negative, positive, positive_int, speed_kmh_value
 from .components import RAIL, FMUComponent, ProfileComponent
 from .master import Connection, CouplingError, CouplingWarning, Master
 
@@ -243,8 +243,7 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
     Example (the bench's scaling figure): ``cosimulate(8, 250.0, 2.0, bridge=True)``.
     Raises CouplingError/ValueError for a system that cannot be right, warns (CouplingWarning)
     for one that is probably not meant, SimulationError when an FMU fails."""
-    non_negative("speed_kmh", speed_kmh, "km/h")
-    speed = speed_kmh / KMH
+    speed = speed_kmh_value("speed_kmh", speed_kmh) / KMH
     components, connections, info = build_system(n_vehicles, speed, bridge=bridge, track=track, lead_in=lead_in,
                                                  spacing=spacing, vehicle_start_values=vehicle_start_values,
                                                  fmu_dir=fmu_dir)
