@@ -12,9 +12,7 @@ from __future__ import annotations
 import datetime
 import json
 import math
-import multiprocessing
 import shutil
-import signal
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,7 +21,7 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from .analyses.classify import DECAY_FRACTION, DECAY_R2, MAX_PERIOD, SECTION_SPREAD, VEHICLE_FLOOR, poincare_section
-from .analyses.continuation import Kick, NonlinearCritical, branch_job, branch_settings, nonlinear_critical
+from .analyses.continuation import Kick, NonlinearCritical, branch_job, branch_pool, branch_settings, nonlinear_critical
 from .analyses.linear import LinearCritical, ModeGrowth, damping_curve, linear_critical_speed, mode_growth, track_mode
 from .analyses.metrics import EN_BAND_HZ, EN_STEP_M, EN_WINDOW_M, HUNTING_FRACTION, HUNTING_TAIL
 from .analyses.sweep import make_cases, sweep
@@ -323,12 +321,6 @@ def _retire_stale_sweep(d: Path, fmu: Path, duration: float, set_names: Sequence
     d.rename(prev)
 
 
-def _leave_interrupts_to_the_parent() -> None:
-    """A continuation worker ignores SIGINT (Ctrl-C reaches the whole process group): the report's
-    process ends the workers itself, without a traceback from each."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
 def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[float] = PAPER_SPEEDS,
                 dwell: float = 60.0, up_dwell: float = 120.0, bottom_kmh: float = 60.0, step_kmh: float = 10.0,
                 fine_step_kmh: float = 2.0, workers: int | None = None, scheduler: str | None = None,
@@ -386,15 +378,11 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
     down_speeds = speed_grid(top, bottom_kmh, step_kmh)
     up_speeds = speed_grid(top, min(speeds), step_kmh)[::-1]
     check = dict(settings, dwell=2 * float(dwell), first_dwell=2 * float(dwell))
-    # a multiprocessing pool, not an executor: on an interruption or an error its workers are
-    # terminated at once instead of being waited for until their continuations end
-    pool = multiprocessing.get_context("spawn").Pool(2, initializer=_leave_interrupts_to_the_parent)
     t0 = time.perf_counter()
-    jobs = {"down": pool.apply_async(branch_job, ("down", down_speeds, settings)),
-            "up": pool.apply_async(branch_job, ("up", up_speeds, settings)),
-            "down_check": pool.apply_async(branch_job, ("down", down_speeds, check))}
-    finished = False
-    try:
+    with branch_pool(2) as pool:          # its workers are ended at once on an interruption or an error
+        jobs = {"down": pool.apply_async(branch_job, ("down", down_speeds, settings)),
+                "up": pool.apply_async(branch_job, ("up", up_speeds, settings)),
+                "down_check": pool.apply_async(branch_job, ("down", down_speeds, check))}
         # 3. the sweep
         t1 = time.perf_counter()
         log(f"sweep: {len(speeds)} speeds x {duration:g} s -> {out / 'sweep'}")
@@ -414,13 +402,6 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
         log("continuations ...")
         down, up, down_check = jobs["down"].get(), jobs["up"].get(), jobs["down_check"].get()
         timing["continuations (in parallel with the above)"] = time.perf_counter() - t0
-        finished = True
-    finally:
-        if finished:
-            pool.close()
-        else:
-            pool.terminate()
-        pool.join()
     for name, br in (("continuation_down.csv", down), ("continuation_up.csv", up),
                      ("continuation_down_2x_dwell.csv", down_check)):
         write_table(out / name, br)

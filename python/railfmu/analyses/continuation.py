@@ -13,10 +13,12 @@ from __future__ import annotations
 
 import math
 import multiprocessing
-from concurrent.futures import ProcessPoolExecutor
+import multiprocessing.pool
+import signal
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Mapping, Sequence
+from typing import Callable, Iterator, Mapping, Sequence
 
 import numpy as np
 
@@ -307,6 +309,29 @@ def branch_job(direction: str, speeds: list, settings: dict) -> np.ndarray:
     return refine_up(br, settings["fine_step"], kick, dwell=settings["up_dwell"], **kw) if settings["fine_step"] else br.rows
 
 
+def _leave_interrupts_to_the_parent() -> None:
+    """A branch worker ignores SIGINT (Ctrl-C reaches the whole process group): the parent ends
+    the workers itself (branch_pool), without a traceback from each."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+@contextmanager
+def branch_pool(processes: int = 2) -> Iterator[multiprocessing.pool.Pool]:
+    """A pool of spawned processes for continuation branches (``pool.apply_async(branch_job,
+    ...)``). A multiprocessing pool rather than an executor: when the body raises, also on
+    Ctrl-C or SIGTERM in the parent, its workers are terminated at once instead of being waited
+    for until their branches end."""
+    pool = multiprocessing.get_context("spawn").Pool(processes, initializer=_leave_interrupts_to_the_parent)
+    try:
+        yield pool
+    except BaseException:
+        pool.terminate()
+        pool.join()
+        raise
+    pool.close()
+    pool.join()
+
+
 def nonlinear_analysis(top_kmh: float = 300.0, bottom_kmh: float = 60.0, up_from_kmh: float = 160.0,
                        step_kmh: float = 10.0, fine_step_kmh: float | None = 2.0, dwell: float = 60.0,
                        first_dwell: float | None = None, up_dwell: float = 120.0, window: float = 10.0,
@@ -328,10 +353,10 @@ def nonlinear_analysis(top_kmh: float = 300.0, bottom_kmh: float = 60.0, up_from
     settings.update(top_kmh=float(top_kmh), bottom_kmh=float(bottom_kmh), up_from_kmh=float(up_from_kmh),
                     step_kmh=float(step_kmh))
     if parallel:
-        with ProcessPoolExecutor(max_workers=2, mp_context=multiprocessing.get_context("spawn")) as ex:
-            fd = ex.submit(branch_job, "down", down_speeds, settings)
-            fu = ex.submit(branch_job, "up", up_speeds, settings)
-            down, up = fd.result(), fu.result()
+        with branch_pool(2) as pool:
+            fd = pool.apply_async(branch_job, ("down", down_speeds, settings))
+            fu = pool.apply_async(branch_job, ("up", up_speeds, settings))
+            down, up = fd.get(), fu.get()
     else:
         down = branch_job("down", down_speeds, settings)
         up = branch_job("up", up_speeds, settings)
