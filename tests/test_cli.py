@@ -311,3 +311,44 @@ def test_a_warning_is_one_line_without_a_source_line(tmp_path, profiles):
     assert ".py:" not in r.stderr and "warnings.warn" not in r.stderr
     s = json.loads((tmp_path / "t" / "summary.json").read_text())
     assert s["set"] == {} and s["track"] == str(profiles["good"])
+
+
+def _children(pid: int) -> set[int]:
+    out: set[int] = set()
+    for task in Path(f"/proc/{pid}/task").glob("*"):
+        try:
+            out |= {int(x) for x in (task / "children").read_text().split()}
+        except OSError:
+            pass
+    return out
+
+
+def _cmdline(pid: int) -> str:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_text()
+    except OSError:
+        return ""
+
+
+@pytest.mark.skipif(not Path("/proc/self/task").is_dir(), reason="reads the process tree from /proc")
+def test_sigint_to_the_main_process_ends_the_continuations_and_their_workers(tmp_path):
+    """A batch system signals the main process only: the continuation workers (two spawned
+    processes, each running a branch of many seconds) are ended with it, at once."""
+    p = subprocess.Popen([sys.executable, "-m", "railfmu", "stability", "--nonlinear", "--dwell", "120",
+                          "--up-dwell", "120", "--out", str(tmp_path / "st")],
+                         env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    workers: set[int] = set()
+    while time.monotonic() < deadline and len(workers) < 2 and p.poll() is None:
+        time.sleep(0.2)
+        workers = {c for c in _children(p.pid) if "spawn_main" in _cmdline(c)}
+    assert len(workers) >= 2, "the continuation workers did not start"
+    time.sleep(1.0)
+    p.send_signal(signal.SIGINT)
+    t0 = time.monotonic()
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130 and time.monotonic() - t0 < 20
+    assert "interrupted" in _one_error_line(err)
+    time.sleep(0.5)
+    assert not [w for w in workers if Path(f"/proc/{w}").exists()]
+    assert not (tmp_path / "st").exists()          # nothing was written: no empty folder left
