@@ -351,4 +351,5 @@ def test_sigint_to_the_main_process_ends_the_continuations_and_their_workers(tmp
     assert "interrupted" in _one_error_line(err)
     time.sleep(0.5)
     assert not [w for w in workers if Path(f"/proc/{w}").exists()]
-    assert not (tmp_path / "st").exists()          # nothing was written: no empty folder left
+    lin = json.loads((tmp_path / "st" / "linear.json").read_text())    # what was computed is kept
+    assert 150 < lin["critical_speed_kmh"] < 300 and lin["set"] == {}

@@ -4,8 +4,8 @@ nonlinear_analysis, railfmu.report.make_report. Speeds in km/h, everything else 
 from __future__ import annotations
 
 import argparse
+import json
 import math
-import re
 import sys
 from pathlib import Path
 from typing import Sequence
@@ -102,9 +102,17 @@ def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
           f"{lc.eigenvalue.imag:+.4f}i 1/s)")
     if not args.nonlinear:
         return 0
+    if out is not None:                     # kept should the continuations fail or be interrupted
+        (out / "linear.json").write_text(json.dumps(dict(
+            critical_speed_kmh=float(lc.speed_kmh), hunting_frequency_hz=float(lc.frequency_hz),
+            eigenvalue_real_per_s=float(lc.eigenvalue.real), eigenvalue_imag_per_s=float(lc.eigenvalue.imag),
+            set=sv), indent=2))
     na = nonlinear_analysis(top_kmh=args.top, bottom_kmh=args.bottom, up_from_kmh=args.up_from, step_kmh=args.step,
                             fine_step_kmh=args.fine_step or None, dwell=args.dwell, up_dwell=args.up_dwell,
                             start_values=sv, kick=Kick(amplitude_m=args.kick), parallel=True)
+    if out is not None:                     # written first: what follows only prints
+        write_table(out / "continuation_down.csv", na.down)
+        write_table(out / "continuation_up.csv", na.up)
     for name, rows in (("down", na.down), ("up", na.up)):
         print(f"\ncontinuation {name}: {'speed km/h':>10} {'hunting':>8} {'max|q1| mm':>10} {'max|u| mm':>10} {'flange':>6}")
         for r in rows:
@@ -116,9 +124,7 @@ def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
     print(f"upward onset             {fmt(c.up_onset)} km/h (straight running at {fmt(c.up_last_quiet)} km/h)")
     print(f"hysteresis               {fmt(c.hysteresis_kmh)} km/h")
     if out is not None:
-        write_table(out / "continuation_down.csv", na.down)
-        write_table(out / "continuation_up.csv", na.up)
-        print(f"wrote {out / 'continuation_down.csv'}, {out / 'continuation_up.csv'}")
+        print(f"wrote {out / 'linear.json'}, {out / 'continuation_down.csv'}, {out / 'continuation_up.csv'}")
     return 0
 
 
