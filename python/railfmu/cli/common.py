@@ -317,14 +317,7 @@ def remove_if_empty(folders: Sequence[Path]) -> None:
             pass
 
 
-def check_free(path: Path, flag: str, force: bool, what: str) -> None:
-    """UsageError when `path` exists and `force` is not set: a command refuses to overwrite earlier
-    results without --force."""
-    if path.exists() and not force:
-        raise UsageError(f"{flag} {path.parent}: holds {what} ({path.name}) of an earlier run; "
-                         "give --force to replace it, or another --out")
-
-
-__all__ = ["EXIT_CODES", "Terminated", "raise_terminated", "UsageError", "Parser", "HelpFormatter", "parse_set", "SPEED_IS_AN_OPTION", "positive",
-           "non_negative", "speed_kmh", "add_speed_range", "speed_range", "parse_seeds", "add_seeds", "one_seed",
-           "add_progress", "progress_on", "output_dir", "output_file", "remove_if_empty", "check_free"]
+__all__ = ["EXIT_CODES", "Terminated", "raise_terminated", "UsageError", "Parser", "HelpFormatter", "parse_set",
+           "SPEED_IS_AN_OPTION", "positive", "non_negative", "speed_kmh", "add_speed_range", "speed_range",
+           "parse_seeds", "add_seeds", "one_seed", "add_progress", "progress_on", "output_dir", "output_file",
+           "remove_if_empty"]
