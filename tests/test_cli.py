@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from railfmu.analyses.bridge import resonance_curve
 from railfmu.analyses.metrics import summarize
 from railfmu.analyses.single_run import HISTORY, run_to_csv
 from railfmu.cli import build_parser, main, prog_name
@@ -353,3 +354,19 @@ def test_sigint_to_the_main_process_ends_the_continuations_and_their_workers(tmp
     assert not [w for w in workers if Path(f"/proc/{w}").exists()]
     lin = json.loads((tmp_path / "st" / "linear.json").read_text())    # what was computed is kept
     assert 150 < lin["critical_speed_kmh"] < 300 and lin["set"] == {}
+
+
+def test_a_resonance_curve_keeps_the_speeds_done_when_interrupted(tmp_path):
+    """bridge --speeds writes each speed's line as it is done: an interruption after the first
+    speed keeps it (the same line as the finished curve's)."""
+    def stop(row) -> None:
+        raise KeyboardInterrupt
+    csv_path = tmp_path / "resonance.csv"
+    with pytest.raises(KeyboardInterrupt):
+        resonance_curve(1, [200.0, 250.0], bridge={"L": 25.0}, on_speed=stop, csv=csv_path)
+    kept = read_csv(csv_path)
+    assert len(kept) == 1 and kept["speed_kmh"][0] == 200.0
+    full = resonance_curve(1, [200.0], bridge={"L": 25.0})
+    assert kept.dtype.names == full.dtype.names
+    for name in full.dtype.names:
+        assert kept[name][0] == pytest.approx(full[name][0], rel=1e-9)

@@ -5,12 +5,14 @@ km/h where the names say so. Limits and formulas: railfmu.analyses.assessment, d
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Mapping, Sequence
 
 import numpy as np
 
 from ..core.errors import ParameterError
 from ..core.fmu import WHEELSETS
+from ..core.results import CSV_FORMAT
 from ..core.units import KMH
 from ..cosim.trains import BRIDGE_RECORD, CosimResult, cosimulate, start_values_of
 from .assessment import (DECK_LIMIT_BALLASTED, YQ_ACCEPTANCE, bridge_frequencies, deck_acceleration, nadal_limit,
@@ -67,13 +69,19 @@ def bridge_summary(res: CosimResult, f_cut: float | None, flange_angle: float, f
 
 def resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], duration: float | None = None, *,
                     bridge: Mapping[str, float] | None = None, track_at=None, flange_angle: float = 70.0,
-                    flange_mu: float = 0.36, on_speed=None, **cosim_kwargs) -> np.ndarray:
+                    flange_mu: float = 0.36, on_speed=None, csv: Path | str | None = None,
+                    **cosim_kwargs) -> np.ndarray:
     """Peak deck acceleration (m/s^2, low-passed as EN 1991-2 counts it), peak deflection (m)
     and largest Y/Q of a crossing at each speed (km/h) of a train of `n_vehicles`: a structured
     array speed_kmh, peak_acceleration, peak_deflection, max_YQ. track_at(speed m/s) gives each
-    crossing's track (None: rigid); on_speed(row) is called after each speed; cosim_kwargs go to
+    crossing's track (None: rigid); on_speed(row) is called after each speed; with `csv`, each
+    row is also appended to that file as soon as its speed is done (header: the field names, SI),
+    so that a failure or an interruption keeps the speeds finished; cosim_kwargs go to
     cosimulate (H, method, lead_in, vehicle_start_values)."""
     f_cut = acceleration_cutoff(deck_frequencies(bridge))
+    dtype = [("speed_kmh", float), ("peak_acceleration", float), ("peak_deflection", float), ("max_YQ", float)]
+    if csv is not None:
+        Path(csv).write_text(",".join(n for n, _ in dtype) + "\n")
     rows = []
     for s in speeds_kmh:
         track = track_at(s / KMH) if track_at is not None else None
@@ -81,7 +89,9 @@ def resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], duration: floa
                        vehicle_record=WHEEL_RECORD, bridge_record=BRIDGE_RECORD, **cosim_kwargs)
         sm = bridge_summary(r, f_cut, flange_angle, flange_mu)
         rows.append((s, sm["max_deck_acceleration_ms2"], sm["max_deflection_m"], sm["max_YQ"]))
+        if csv is not None:
+            with open(csv, "a") as f:
+                f.write(",".join([CSV_FORMAT] * len(dtype)) % tuple(float(x) for x in rows[-1]) + "\n")
         if on_speed is not None:
             on_speed(rows[-1])
-    return np.array(rows, dtype=[("speed_kmh", float), ("peak_acceleration", float), ("peak_deflection", float),
-                                 ("max_YQ", float)])
+    return np.array(rows, dtype=dtype)

@@ -77,9 +77,10 @@ def cmd_bridge(args: argparse.Namespace) -> int:
             def show(row) -> None:
                 print(f"{row[0]:6.0f} km/h  peak acceleration {row[1]:6.3f} m/s²  peak deflection "
                       f"{row[2] * 1e3:6.3f} mm", flush=True)
+            csv = out / "resonance.csv"            # a line per speed as it is done
             arr = resonance_curve(args.vehicles, speeds, args.duration, bridge=bp, track_at=track_at,
-                                  flange_angle=args.flange_angle, flange_mu=args.flange_mu, on_speed=show, **common)
-            csv = write_csv(arr, out / "resonance.csv")
+                                  flange_angle=args.flange_angle, flange_mu=args.flange_mu, on_speed=show, csv=csv,
+                                  **common)
             rs = resonance_speeds(freqs[0], VEHICLE_SPACING, speeds[0] / KMH, speeds[-1] / KMH)
             fig = plot_resonance(arr["speed_kmh"], arr["peak_acceleration"], rs, out / "resonance.png",
                                  f"{args.vehicles} vehicles on a {args.span:g} m span, n0 = {freqs[0]:.2f} Hz"
