@@ -175,6 +175,12 @@ def test_report_keeps_earlier_results_without_force(tmp_path, capsys):
     line = _refused(capsys, ["report", "--duration", "20", "--out", str(out)])
     assert "--force" in line and "report.md" in line
     assert (out / "report.md").read_text() == "earlier report"
+    (out / "report_settings.json").write_text(json.dumps({"duration_s": 999.0}))    # made with other settings
+    line = _refused(capsys, ["report", "--duration", "20", "--out", str(out)])
+    assert "--force" in line and "other settings" in line
+    assert (out / "report.md").read_text() == "earlier report"
+    assert json.loads((out / "report_settings.json").read_text()) == {"duration_s": 999.0}
+    (out / "report_settings.json").unlink()
     # an earlier sweep made with other settings is kept as well (not moved aside)
     (out / "report.md").unlink()
     (out / "sweep").mkdir()

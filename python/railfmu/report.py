@@ -294,6 +294,10 @@ def _f(x: float, fmt: str = ".3f") -> str:
     return "-" if x is None or (isinstance(x, float) and not math.isfinite(x)) else format(x, fmt)
 
 
+#: the file in a report's folder that records what the report was made with (FMU, settings)
+REPORT_SETTINGS = "report_settings.json"
+
+
 class EarlierResults(ValueError):
     """The output folder holds results of an earlier report made with other settings; they are
     kept unless the caller asks to replace them (``force``)."""
@@ -333,9 +337,9 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
     is repeated with 2 * dwell. bottom_kmh: where the downward continuation ends; step_kmh its
     speed step, fine_step_kmh the step of the boundary refinement. workers / scheduler: as for
     the sweep. start_values: parameter overrides (SI) for everything. force: replace a finished
-    report in DIR and move aside a sweep made there with other settings; without it both are
-    kept and EarlierResults is raised before anything runs (an interrupted report, which has no
-    report.md yet, resumes its sweep)."""
+    report in DIR made with other settings (DIR/report_settings.json) and move aside a sweep made
+    there with other settings; without it both are kept and EarlierResults is raised before
+    anything runs. The same settings again regenerate the report, resuming its sweep."""
     t_start = time.perf_counter()
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -344,10 +348,17 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
     speeds = [float(s) for s in speeds_kmh]
     if not speeds:
         raise ValueError("no sweep speeds")
-    if (out / "report.md").exists() and not force:
-        raise EarlierResults(f"out: {out} holds a finished report (report.md); it is kept: force "
-                             "replaces it; or use another output folder")
+    made_with = dict(fmu_sha256=fmu_digest(path), duration_s=float(duration), speeds_kmh=speeds, dwell_s=float(dwell),
+                     up_dwell_s=float(up_dwell), bottom_kmh=float(bottom_kmh), step_kmh=float(step_kmh),
+                     fine_step_kmh=float(fine_step_kmh), start_values=sv)
+    settings_file = out / REPORT_SETTINGS
+    earlier = json.loads(settings_file.read_text()) if settings_file.exists() else None
+    if (out / "report.md").exists() and earlier != made_with and not force:
+        raise EarlierResults(f"out: {out} holds a finished report (report.md) made with other settings or another "
+                             f"FMU build ({REPORT_SETTINGS}); it is kept: force replaces it; or use another output "
+                             "folder")
     _retire_stale_sweep(out / "sweep", path, duration, list(sv), force)
+    settings_file.write_text(json.dumps(made_with, indent=2))
     timing = {}
 
     def log(msg: str) -> None:
