@@ -317,8 +317,8 @@ def _retire_stale_sweep(d: Path, fmu: Path, duration: float, set_names: Sequence
         return
     if not force:
         raise EarlierResults(f"out: {d} holds the sweep of an earlier report made with another FMU build, duration "
-                             f"or parameters ({old.get('duration_s')} s, {old.get('set_names')}); it is kept: "
-                             "force moves it to sweep.previous; or use another output folder")
+                             f"or parameters ({old.get('duration_s')} s, {old.get('set_names')}); it is kept "
+                             "unless forced (then moved to sweep.previous), or use another output folder")
     prev = d.with_name(d.name + ".previous")
     if prev.exists():
         shutil.rmtree(prev)
@@ -350,13 +350,12 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
         raise ValueError("no sweep speeds")
     made_with = dict(fmu_sha256=fmu_digest(path), duration_s=float(duration), speeds_kmh=speeds, dwell_s=float(dwell),
                      up_dwell_s=float(up_dwell), bottom_kmh=float(bottom_kmh), step_kmh=float(step_kmh),
-                     fine_step_kmh=float(fine_step_kmh), start_values=sv)
+                     fine_step_kmh=None if fine_step_kmh is None else float(fine_step_kmh), start_values=sv)
     settings_file = out / REPORT_SETTINGS
     earlier = json.loads(settings_file.read_text()) if settings_file.exists() else None
     if (out / "report.md").exists() and earlier != made_with and not force:
         raise EarlierResults(f"out: {out} holds a finished report (report.md) made with other settings or another "
-                             f"FMU build ({REPORT_SETTINGS}); it is kept: force replaces it; or use another output "
-                             "folder")
+                             f"FMU build ({REPORT_SETTINGS}); it is kept unless forced, or use another output folder")
     _retire_stale_sweep(out / "sweep", path, duration, list(sv), force)
     settings_file.write_text(json.dumps(made_with, indent=2))
     timing = {}

@@ -138,7 +138,7 @@ def cmd_report(args: argparse.Namespace) -> int:
                                scheduler=args.scheduler, start_values=parse_set(args.set),
                                progress=progress_on(args), force=args.force)
         except EarlierResults as exc:
-            raise UsageError(f"{exc} (--force)") from None
+            raise UsageError(f"{exc} (--force to replace)") from None
     print(f"report: {path.resolve()}")
     return 0
 
