@@ -89,6 +89,7 @@ REFUSALS = [
     (["run", "--duration", "0.1", "--set", "v=50"], "--speed"),
     (["run", "--duration", "-1"], "--duration"),
     (["bridge", "--vehicles", "1", "--set-bridge", "nModes=0"], "nModes"),
+    (["bridge", "--vehicles", "1", "--set-bridge", "m=-1"], "m = -1.0 kg/m"),
     (["bridge", "--vehicles", "1", "--speed", "200", "--speeds", "200:300:50"], "--speed"),
     (["bridge", "--vehicles", "1", "--speeds", "300:200:10"], "from <= to"),
     (["bridge", "--vehicles", "1", "--from", "200"], "--to"),

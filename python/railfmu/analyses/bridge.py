@@ -13,6 +13,7 @@ import numpy as np
 from ..core.errors import ParameterError
 from ..core.fmu import WHEELSETS
 from ..core.results import CSV_FORMAT
+from ..core.validation import positive
 from ..core.units import KMH
 from ..cosim.trains import BRIDGE_RECORD, CosimResult, cosimulate, start_values_of
 from .assessment import (DECK_LIMIT_BALLASTED, YQ_ACCEPTANCE, bridge_frequencies, deck_acceleration, nadal_limit,
@@ -29,6 +30,8 @@ def deck_frequencies(bridge: Mapping[str, float] | None = None) -> np.ndarray:
     """Natural frequencies (Hz) of the Bridge FMU's vertical modes, with its start values
     overridden by `bridge` (SI)."""
     p = {**start_values_of("Bridge"), **(bridge or {})}
+    for name, unit in (("L", "m"), ("EI_z", "N.m2"), ("m", "kg/m")):
+        positive(name, p[name], unit)        # as the Bridge FMU refuses them, before the formula does
     n = p["nModes"]
     if not (isinstance(n, (int, float)) and math.isfinite(n) and n == int(n) and n >= 1):
         raise ParameterError(f"nModes = {n!r} must be an integer >= 1 (sine modes per bending direction)", "nModes")
