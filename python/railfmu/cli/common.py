@@ -83,6 +83,11 @@ def parse_set(items: list[str] | None, flag: str = "--set", reserved: dict[str, 
     return out
 
 
+def set_text(values: dict) -> str:
+    """The --set values as titles and summaries show them: 'mu=0.05, k0=2e+07' (SI), '' for none."""
+    return ", ".join(f"{k}={v:g}" for k, v in values.items())
+
+
 #: the --set names that a command sets with its own option
 SPEED_IS_AN_OPTION = {"v": "the speed is given with --speed, in km/h",
                       "speed_kmh": "the speed is given with --speed, in km/h"}
@@ -318,6 +323,6 @@ def remove_if_empty(folders: Sequence[Path]) -> None:
 
 
 __all__ = ["EXIT_CODES", "Terminated", "raise_terminated", "UsageError", "Parser", "HelpFormatter", "parse_set",
-           "SPEED_IS_AN_OPTION", "positive", "non_negative", "speed_kmh", "add_speed_range", "speed_range",
-           "parse_seeds", "add_seeds", "one_seed", "add_progress", "progress_on", "output_dir", "output_file",
-           "remove_if_empty"]
+           "set_text", "SPEED_IS_AN_OPTION", "positive", "non_negative", "speed_kmh", "add_speed_range",
+           "speed_range", "parse_seeds", "add_seeds", "one_seed", "add_progress", "progress_on", "output_dir",
+           "output_file", "remove_if_empty"]

@@ -20,8 +20,7 @@ from ..cosim.ssp import write_ssp
 from ..cosim.trains import VEHICLE_SPACING, TrackSpec, cosimulate, truck_centre_offset, vehicle_name
 from ..plots import plot_bridge, plot_resonance, plot_track, plot_wheels
 from .common import (SPEED_IS_AN_OPTION, UsageError, add_progress, add_seeds, add_speed_range, non_negative,
-                     one_seed, output_dir, output_file, parse_set, progress_on, speed_kmh, speed_range)
-from .run import set_text
+                     one_seed, output_dir, output_file, parse_set, progress_on, set_text, speed_kmh, speed_range)
 
 #: bridge span of the coupled commands, m
 DEFAULT_SPAN = 25.0

@@ -7,12 +7,8 @@ import json
 
 from ..analyses.single_run import run_to_csv
 from ..plots import time_histories
-from .common import SPEED_IS_AN_OPTION, add_progress, output_dir, parse_set, positive, progress_on, speed_kmh
-
-
-def set_text(values: dict) -> str:
-    """The --set values as figure titles show them: 'mu=0.05, k0=2e+07' (SI), '' for none."""
-    return ", ".join(f"{k}={v:g}" for k, v in values.items())
+from .common import (SPEED_IS_AN_OPTION, add_progress, output_dir, parse_set, positive, progress_on, set_text,
+                     speed_kmh)
 
 
 def cmd_run(args: argparse.Namespace) -> int:
