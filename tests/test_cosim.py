@@ -67,6 +67,27 @@ def test_coupling_error_falls_with_H_at_first_order(method):
     assert errors[-1, 0] < 0.01          # 1 ms: within 1 % of the peak deflection
 
 
+def test_bridge_runs_carry_the_wheelsets_mass_on_the_rail_acceleration():
+    """Every wheelset's rail.az is fed by the rail acceleration under it: the Bridge's load[k].az
+    directly, or through its Track's base.az -> rail.az; a partly connected rail is refused."""
+    for track in (None, TrackSpec("none")):
+        _, conns, _ = build_system(2, 70.0, bridge=True, track=track)
+        src = {c.dst: c.src for c in conns}
+        for k, vn in enumerate(("vehicle01", "vehicle02")):
+            for j in range(1, 5):
+                load = f"bridge.load[{4 * k + j}].az"
+                if track is None:
+                    assert src[f"{vn}.wheelset[{j}].rail.az"] == load
+                else:
+                    tn = f"track{k + 1:02d}"
+                    assert src[f"{vn}.wheelset[{j}].rail.az"] == f"{tn}.wheelset[{j}].rail.az"
+                    assert src[f"{tn}.wheelset[{j}].base.az"] == load
+    comps, conns, _ = build_system(1, 70.0, bridge=True)
+    conns = [c for c in conns if c.dst != "vehicle01.wheelset[2].rail.az"]
+    with pytest.raises(CouplingError, match=r"vehicle01.wheelset\[2\].rail.az is not connected"):
+        Master(comps, conns)
+
+
 def _crawl():
     return cosimulate(1, 2.0 * 3.6, None, bridge={"nModes": 10}, lead_in=1.0,
                       vehicle_start_values={"qd_start[23]": 0.0}, record_every=10)

@@ -16,8 +16,11 @@ from ..core.units import KMH
 from ..core.validation import check_start_values
 from .master import CouplingError, CouplingWarning, Variable
 
-#: rail motion components, as the vehicle names its inputs
-RAIL = ("y", "z", "vy", "vz")
+#: rail motion components, as the vehicle names its inputs (az: the vertical acceleration along the
+#: moving wheelset, which accelerates the wheelset's mass with the rail)
+RAIL = ("y", "z", "vy", "vz", "az")
+#: their units
+RAIL_UNITS = {"y": "m", "z": "m", "vy": "m/s", "vz": "m/s", "az": "m/s2"}
 
 
 class FMUComponent:
@@ -70,8 +73,8 @@ class FMUComponent:
 class ProfileComponent:
     """A measured track profile from a CSV file, with the Track FMU's interface (so it can take
     the Track FMU's place in a system): inputs ``wheelset[j].x`` and ``wheelset[j].base.*``,
-    outputs ``wheelset[j].rail.*`` = base + profile at x + v H, rates v dr/ds, and
-    ``wheelset[j].crossLevel``.
+    outputs ``wheelset[j].rail.*`` = base + profile at x + v H, rates v dr/ds, the vertical
+    acceleration v^2 d2r/ds2 of the level, and ``wheelset[j].crossLevel``.
 
     The CSV has a header row naming the columns ``s`` (m, position along the track),
     ``alignment`` (m, lateral, +y), ``level`` (m, vertical, down positive) and optionally
@@ -105,7 +108,7 @@ class ProfileComponent:
         for j in WHEELSETS:
             self.variables[f"wheelset[{j}].x"] = Variable(f"wheelset[{j}].x", "input", "Real", "m")
             for c in RAIL:
-                unit = "m" if c in ("y", "z") else "m/s"
+                unit = RAIL_UNITS[c]
                 self.variables[f"wheelset[{j}].base.{c}"] = Variable(f"wheelset[{j}].base.{c}", "input", "Real", unit)
                 self.variables[f"wheelset[{j}].rail.{c}"] = Variable(f"wheelset[{j}].rail.{c}", "output", "Real", unit)
             self.variables[f"wheelset[{j}].crossLevel"] = Variable(f"wheelset[{j}].crossLevel", "output", "Real", "rad")
@@ -137,7 +140,7 @@ class ProfileComponent:
         self._inputs = list(inputs)
         self._outputs = list(outputs)
         self._x = np.zeros(N_WHEELSETS)
-        self._base = np.zeros((N_WHEELSETS, 4))
+        self._base = np.zeros((N_WHEELSETS, len(RAIL)))
         self._values: dict[str, float] = {}
         self._H = 0.0
 
@@ -166,6 +169,7 @@ class ProfileComponent:
             warnings.warn(msg, CouplingWarning, stacklevel=2)
         r = {k: np.where(inside, sp(x), 0.0) for k, sp in self.splines.items()}
         d = {k: np.where(inside, sp(x, 1), 0.0) for k, sp in self.splines.items()}
+        dd = np.where(inside, self.splines["level"](x, 2), 0.0)
         vals = self._values
         for j in range(N_WHEELSETS):
             w = f"wheelset[{j + 1}]"
@@ -173,6 +177,7 @@ class ProfileComponent:
             vals[f"{w}.rail.z"] = self._base[j, 1] + r["level"][j]
             vals[f"{w}.rail.vy"] = self._base[j, 2] + self.speed * d["alignment"][j]
             vals[f"{w}.rail.vz"] = self._base[j, 3] + self.speed * d["level"][j]
+            vals[f"{w}.rail.az"] = self._base[j, 4] + self.speed ** 2 * dd[j]
             vals[f"{w}.crossLevel"] = r["crossLevel"][j]
 
     def get_outputs(self, out: np.ndarray) -> None:

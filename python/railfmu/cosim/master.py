@@ -102,9 +102,7 @@ def validate_connections(components: Mapping[str, object], connections: Sequence
     for name, comp in components.items():
         groups: dict[str, list[str]] = {}
         for v in comp.variables.values():
-            # a rail acceleration (.az) left at 0 leaves out only the wheelset's inertia on a moving
-            # rail, as before the FMUs had it: not part of the check until the systems connect it
-            if v.causality == "input" and v.type == "Real" and not v.name.endswith(".az"):
+            if v.causality == "input" and v.type == "Real":
                 groups.setdefault(_group(v.name), []).append(v.name)
         for g, members in groups.items():
             if len(members) < 2:
