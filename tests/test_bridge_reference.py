@@ -1,0 +1,70 @@
+"""The coupled vehicle-bridge co-simulation against an independent monolithic reference
+(tests/monolithic_bridge.py: the vertical vehicle equations, the wheelsets' mass on the deck and
+the same modal beam as one linear time-varying system, integrated by solve_ivp to 1e-10): its
+error falls at first order in the communication step H, and meets the bounds a bridge engineer
+needs (0.2 % of the peak deck acceleration at H = 0.25 ms; 1.5 % of it and 0.5 % of the peak
+deflection at 0.5 ms). Errors are the largest difference over the whole history, sampled at the
+communication points, relative to the reference's peak."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from monolithic_bridge import Crossing, MonolithicBridge
+from railfmu.cosim import build_system, cosimulate
+
+LEAD_IN = 10.0
+T = 0.8          # s: one vehicle has left the 25 m span at 200 km/h and more
+H_FINE = 2.5e-4
+
+
+def x0_of(lead_in: float) -> float:
+    """The body centre of the single vehicle (trains.build_system's placement), m."""
+    return build_system(1, 200.0 / 3.6, bridge=True, lead_in=lead_in)[2]["x_0"][0]
+
+
+@pytest.fixture(scope="module")
+def references():
+    """The monolithic reference on the finest grid, per speed (km/h); coarser grids are subsets."""
+    x0 = x0_of(LEAD_IN)
+    times = np.arange(int(round(T / H_FINE)) + 1) * H_FINE
+    out = {}
+    for kmh in (200.0, 300.0):
+        out[kmh] = (times, MonolithicBridge(Crossing(x0=(x0,), v=kmh / 3.6)).solve(times), x0)
+    return out
+
+
+def errors(r, ref_times, ref) -> tuple[float, float]:
+    """Largest history errors of the midspan deflection and acceleration, relative to the peaks."""
+    idx = np.searchsorted(ref_times, r.time - 1e-12)
+    assert np.allclose(ref_times[idx], r.time, atol=1e-12)
+    e = []
+    for name in ("midspan.z", "midspan.az"):
+        want = ref[name][idx]
+        e.append(float(np.max(np.abs(r.bridge[name] - want)) / np.max(np.abs(ref[name]))))
+    return e[0], e[1]
+
+
+@pytest.mark.parametrize("kmh", [200.0, 300.0])
+def test_gauss_seidel_converges_at_first_order_to_the_monolithic_reference(references, kmh):
+    ref_times, ref, _ = references[kmh]
+    errs = {H: errors(cosimulate(1, kmh, T, bridge=True, H=H, lead_in=LEAD_IN), ref_times, ref)
+            for H in (1e-3, 5e-4, 2.5e-4)}
+    ez, ea = zip(*(errs[H] for H in (1e-3, 5e-4, 2.5e-4)))
+    order_a = np.log2(np.array(ea[:-1]) / np.array(ea[1:]))
+    order_z = np.log2(np.array(ez[:-1]) / np.array(ez[1:]))
+    assert np.all((order_a > 0.7) & (order_a < 1.4)), (errs, order_a)
+    assert np.all((order_z > 0.7) & (order_z < 1.6)), (errs, order_z)
+    assert errs[5e-4][1] < 0.015 and errs[5e-4][0] < 0.005, errs
+    assert errs[2.5e-4][1] < 0.002, errs
+
+
+def test_the_reference_sees_the_wheelsets_mass_on_the_deck(references):
+    """Without the wheelsets' mass on the deck the reference moves away from the co-simulation by
+    far more than the bounds above: the comparison is sensitive to the term."""
+    ref_times, ref, x0 = references[300.0]
+    without = MonolithicBridge(Crossing(x0=(x0,), v=300.0 / 3.6, wheelset_inertia=False)).solve(ref_times[::4])
+    r = cosimulate(1, 300.0, T, bridge=True, H=1e-3, lead_in=LEAD_IN)
+    _, ea_with = errors(r, ref_times, ref)
+    ea_without = float(np.max(np.abs(r.bridge["midspan.az"] - without["midspan.az"])) / np.max(np.abs(ref["midspan.az"])))
+    assert ea_without > 0.03 > 5 * ea_with, (ea_without, ea_with)
