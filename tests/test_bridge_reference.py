@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 from monolithic_bridge import Crossing, MonolithicBridge
-from railfmu.cosim import build_system, cosimulate
+from railfmu.core.errors import SimulationError
+from railfmu.cosim import StrongCoupling, build_system, cosimulate
 
 LEAD_IN = 10.0
 T = 0.8          # s: one vehicle has left the 25 m span at 200 km/h and more
@@ -68,3 +69,39 @@ def test_the_reference_sees_the_wheelsets_mass_on_the_deck(references):
     _, ea_with = errors(r, ref_times, ref)
     ea_without = float(np.max(np.abs(r.bridge["midspan.az"] - without["midspan.az"])) / np.max(np.abs(ref["midspan.az"])))
     assert ea_without > 0.03 > 5 * ea_with, (ea_without, ea_with)
+
+
+def test_strong_coupling_converges_at_second_order_and_meets_the_bound_at_four_times_the_step(references):
+    """Iterated with rollback and interpolated inputs, the coupling's acceleration error falls by
+    about 4 per halving of H, and it meets 0.2 % of the peak acceleration at H = 1 ms, four times
+    the 0.25 ms Gauss-Seidel needs (it misses the bound at 1 ms by far)."""
+    ref_times, ref, _ = references[300.0]
+    errs = {}
+    for H in (2e-3, 1e-3, 5e-4):
+        r = cosimulate(1, 300.0, T, bridge=True, H=H, lead_in=LEAD_IN, method="strong")
+        errs[H] = errors(r, ref_times, ref)
+        assert r.info["strong"]["max_iterations"] > 1            # the steps were repeated
+    ea = np.array([errs[H][1] for H in (2e-3, 1e-3, 5e-4)])
+    order = np.log2(ea[:-1] / ea[1:])
+    assert np.all(order > 1.6), (errs, order)
+    assert errs[1e-3][1] < 0.002 and errs[1e-3][0] < 0.001, errs
+    gs = errors(cosimulate(1, 300.0, T, bridge=True, H=1e-3, lead_in=LEAD_IN), ref_times, ref)
+    assert gs[1] > 0.002, gs
+
+
+def test_strong_coupling_with_held_inputs_stays_first_order(references):
+    """Iteration alone, each input held over the step at its converged end value, converges to the
+    same reference at first order only."""
+    ref_times, ref, _ = references[300.0]
+    ea = [errors(cosimulate(1, 300.0, T, bridge=True, H=H, lead_in=LEAD_IN, method="strong",
+                            strong=StrongCoupling(interpolate=False)), ref_times, ref)[1] for H in (1e-3, 5e-4)]
+    assert 0.8 < np.log2(ea[0] / ea[1]) < 1.25, ea
+
+
+def test_strong_coupling_that_does_not_converge_says_so():
+    with pytest.raises(SimulationError, match=r"did not converge in 1 iterations .* raise max_iterations"):
+        cosimulate(1, 300.0, 0.05, bridge=True, H=1e-3, lead_in=-1.0, method="strong",
+                   strong=StrongCoupling(max_iterations=1))
+    for bad, match in (({"tolerance": 0.0}, "tolerance"), ({"max_iterations": 0}, "max_iterations")):
+        with pytest.raises(ValueError, match=match):
+            StrongCoupling(**bad)

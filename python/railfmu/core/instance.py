@@ -242,6 +242,27 @@ class Instance(abc.ABC):
                     raise self._failure(exc, self.time) from exc
         return write
 
+    def real_derivative_writer(self, names: Sequence[str]) -> Callable[[Sequence[float]], None]:
+        """A function that sets the first time derivatives (unit of the input per s) of the
+        continuous Real inputs `names` from a sequence of their length (fmi2SetRealInputDerivatives,
+        order 1; one raw call): over the next step from t the FMU takes each input as
+        u(t) + u'(t)(tau - t). A derivative holds until it is set again."""
+        n = len(names)
+        vr = (ctypes.c_uint * max(n, 1))(*self.value_references(names))
+        order = (self.c_integer * max(n, 1))(*([1] * n))
+        buf = (ctypes.c_double * max(n, 1))()
+        view = np.ctypeslib.as_array(buf)[:n]
+        set_, c = self._set_real_derivatives, self._c
+
+        def write(values: Sequence[float]) -> None:
+            if n:
+                view[:] = values
+                try:
+                    set_(c, vr, n, order, buf)
+                except FMICallException as exc:
+                    raise self._failure(exc, self.time) from exc
+        return write
+
     def get_real(self, names: Sequence[str]) -> np.ndarray:
         """The values of Real variables, by name."""
         out = np.empty(len(names))
@@ -325,7 +346,8 @@ class Instance(abc.ABC):
         """Load and instantiate the FMU; set the instance handle _c and the fast calls, in the C
         API's argument order: _do_step(c, t, H, no_set_prior), _get_real(c, vr, n, double_ptr),
         _set_real(c, vr, n, double_buffer), _get_integer(c, vr, n, buffer), _get_boolean(c, vr,
-        n, buffer), each raising fmpy's FMICallException for a status above warning (bound
+        n, buffer), _set_real_derivatives(c, vr, n, order, double_buffer), each raising
+        fmpy's FMICallException for a status above warning (bound
         methods: they run once or twice per communication step)."""
 
     @abc.abstractmethod
@@ -402,6 +424,7 @@ class FMI2Instance(Instance):
         self._c = c
         self._do_step, self._get_real, self._set_real = slave.fmi2DoStep, slave.fmi2GetReal, slave.fmi2SetReal
         self._get_integer, self._get_boolean = slave.fmi2GetInteger, slave.fmi2GetBoolean
+        self._set_real_derivatives = slave.fmi2SetRealInputDerivatives
 
     def _setup_experiment(self) -> None:
         if self.stop_time is None:

@@ -21,6 +21,9 @@ from .master import CouplingError, CouplingWarning, Variable
 RAIL = ("y", "z", "vy", "vz", "az")
 #: their units
 RAIL_UNITS = {"y": "m", "z": "m", "vy": "m/s", "vz": "m/s", "az": "m/s2"}
+#: inputs that take no derivative: the positions of the Bridge's loads and the Track's wheelsets,
+#: which the FMUs move at their speed v over a step, exactly
+FIXED_RATE_INPUTS = ("x",)
 
 
 class FMUComponent:
@@ -61,6 +64,20 @@ class FMUComponent:
         self.set_inputs = inst.real_writer(inputs)
         self.get_outputs = inst.real_reader(outputs)
         self.do_step = inst.step                  # do_step(t, H): the instance's own, no layer between
+        interp = [n for n in inputs if n.rsplit(".", 1)[-1] not in FIXED_RATE_INPUTS]
+        #: the inputs that take a derivative (set_input_derivatives' order), see FIXED_RATE_INPUTS
+        self.interpolated = interp
+        self.set_input_derivatives = inst.real_derivative_writer(interp)
+
+    def get_state(self):
+        """The instance's whole state (for a master that repeats a step), see Instance.get_state."""
+        return self.instance.get_state()
+
+    def set_state(self, state) -> None:
+        self.instance.set_state(state)
+
+    def free_state(self, state) -> None:
+        self.instance.free_state(state)
 
     def exit_init(self) -> None:
         self.instance.exit_initialization()
@@ -143,6 +160,8 @@ class ProfileComponent:
         self._base = np.zeros((N_WHEELSETS, len(RAIL)))
         self._values: dict[str, float] = {}
         self._H = 0.0
+        self.interpolated = [n for n in inputs if n.rsplit(".", 1)[-1] not in FIXED_RATE_INPUTS]
+        self._base_rate = np.zeros((N_WHEELSETS, len(RAIL)))
 
     def set_inputs(self, values: np.ndarray) -> None:
         for name, x in zip(self._inputs, values):
@@ -151,6 +170,23 @@ class ProfileComponent:
                 self._x[j] = x
             else:
                 self._base[j, RAIL.index(name.rsplit(".", 1)[1])] = x
+
+    def set_input_derivatives(self, values: np.ndarray) -> None:
+        """The rates of the base inputs (``interpolated``' order): over the next step the base
+        goes linearly to base + rate H."""
+        for name, r in zip(self.interpolated, values):
+            self._base_rate[int(name[9]) - 1, RAIL.index(name.rsplit(".", 1)[1])] = r
+
+    def get_state(self) -> tuple:
+        """The component's state (its inputs, rates and outputs), for a master that repeats a step."""
+        return (self._x.copy(), self._base.copy(), self._base_rate.copy(), dict(self._values))
+
+    def set_state(self, state: tuple) -> None:
+        x, base, rate, values = state
+        self._x, self._base, self._base_rate, self._values = x.copy(), base.copy(), rate.copy(), dict(values)
+
+    def free_state(self, state: tuple) -> None:
+        pass
 
     def exit_init(self) -> None:
         self._evaluate(0.0)
@@ -171,13 +207,14 @@ class ProfileComponent:
         d = {k: np.where(inside, sp(x, 1), 0.0) for k, sp in self.splines.items()}
         dd = np.where(inside, self.splines["level"](x, 2), 0.0)
         vals = self._values
+        base = self._base + self._base_rate * H
         for j in range(N_WHEELSETS):
             w = f"wheelset[{j + 1}]"
-            vals[f"{w}.rail.y"] = self._base[j, 0] + r["alignment"][j]
-            vals[f"{w}.rail.z"] = self._base[j, 1] + r["level"][j]
-            vals[f"{w}.rail.vy"] = self._base[j, 2] + self.speed * d["alignment"][j]
-            vals[f"{w}.rail.vz"] = self._base[j, 3] + self.speed * d["level"][j]
-            vals[f"{w}.rail.az"] = self._base[j, 4] + self.speed ** 2 * dd[j]
+            vals[f"{w}.rail.y"] = base[j, 0] + r["alignment"][j]
+            vals[f"{w}.rail.z"] = base[j, 1] + r["level"][j]
+            vals[f"{w}.rail.vy"] = base[j, 2] + self.speed * d["alignment"][j]
+            vals[f"{w}.rail.vz"] = base[j, 3] + self.speed * d["level"][j]
+            vals[f"{w}.rail.az"] = base[j, 4] + self.speed ** 2 * dd[j]
             vals[f"{w}.crossLevel"] = r["crossLevel"][j]
 
     def get_outputs(self, out: np.ndarray) -> None:

@@ -21,6 +21,7 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 
 from ..core.validation import close_matches, one_of, positive, positive_int
+from .schemes import StrongCoupling
 
 
 class CouplingError(ValueError):
@@ -120,13 +121,16 @@ class Master:
 
     components: the instances (FMUComponent, ProfileComponent), stepped in this order by
     Gauss-Seidel. connections: output -> input couplings (validated, see validate_connections).
-    H: communication step, s. method: "gauss-seidel" or "jacobi". record: per instance, the
-    outputs to record (default: every output that is connected, plus none else)."""
+    H: communication step, s. method: "gauss-seidel", "jacobi" or "strong" (each step iterated
+    with rollback and interpolated inputs, railfmu.cosim.schemes; its options `strong`, its cost
+    afterwards in ``strong.stats``). record: per instance, the outputs to record (default: every
+    output that is connected, plus none else)."""
 
-    METHODS = ("gauss-seidel", "jacobi")
+    METHODS = ("gauss-seidel", "jacobi", "strong")
 
     def __init__(self, components: Sequence, connections: Sequence[Connection], H: float = 1e-3,
-                 method: str = "gauss-seidel", record: Mapping[str, Sequence[str]] | None = None):
+                 method: str = "gauss-seidel", record: Mapping[str, Sequence[str]] | None = None,
+                 strong: StrongCoupling | None = None):
         positive("H", H, "s")
         one_of("method", method, self.METHODS)
         names = [c.name for c in components]
@@ -136,6 +140,7 @@ class Master:
         self.components = {c.name: c for c in components}
         self.connections = list(connections)
         self.H, self.method = float(H), method
+        self.strong = (strong or StrongCoupling()) if method == "strong" else None
         for w in validate_connections(self.components, self.connections):
             warnings.warn(w, CouplingWarning, stacklevel=2)
         record = dict(record or {})
@@ -202,10 +207,15 @@ class Master:
                 c.get_outputs(Y[sl])
             times[0], rows[0] = t0, Y
             r = 1
-            gauss_seidel = self.method == "gauss-seidel"
+            gauss_seidel, strong = self.method == "gauss-seidel", self.strong
+            if strong is not None:
+                strong.start([(c, idx, sl, np.array([self._inputs[name].index(n) for n in c.interpolated], dtype=np.intp))
+                              for (c, idx, sl), name in zip(inputs, comps)], Y)
             for k in range(n_steps):
                 t = t0 + k * H
-                if gauss_seidel:
+                if strong is not None:
+                    strong.step(Y, t, H)
+                elif gauss_seidel:
                     for c, idx, sl in inputs:
                         c.set_inputs(Y[idx])
                         c.do_step(t, H)

@@ -23,6 +23,7 @@ from ..core.units import KMH
 from ..core.validation import finite, non_negative, positive, positive_int
 from .components import RAIL, FMUComponent, ProfileComponent
 from .master import Connection, CouplingError, CouplingWarning, Master
+from .schemes import StrongCoupling
 
 #: loads the Bridge FMU takes (16 vehicles of 4 wheelsets)
 MAX_LOADS = 64
@@ -232,9 +233,10 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
                vehicle_start_values: Mapping[str, float] | None = None, record_every: int = 1,
                vehicle_record: Sequence[str] | None = None, bridge_record: Sequence[str] | None = None,
                track_record: Sequence[str] | None = None, fmu_dir: Path | str | None = None,
-               progress: bool = False) -> CosimResult:
+               progress: bool = False, strong: StrongCoupling | None = None) -> CosimResult:
     """Run a train of `n_vehicles` RailVehicle FMUs at `speed_kmh` (km/h) on a bridge and/or an
-    irregular track (see build_system) with communication step H (s), Gauss-Seidel or Jacobi.
+    irregular track (see build_system) with communication step H (s), Gauss-Seidel, Jacobi or
+    strong coupling (method "strong", options `strong`; its cost in info["strong"]).
 
     duration: simulated time, s (default with a bridge: until the last wheelset has left it, plus
     1 s; required otherwise). record_every: keep every n-th step. *_record: outputs to keep
@@ -267,7 +269,7 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
         else:
             record[c.name] = list(track_record or TRACK_RECORD)
             n_tracks += 1
-    master = Master(components, connections, H=H, method=method, record=record)
+    master = Master(components, connections, H=H, method=method, record=record, strong=strong)
     bar = None
     if progress:
         from tqdm import tqdm        # optional display, imported only when a bar is shown
@@ -283,6 +285,8 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
         if bar is not None:
             bar.close()
     info.update(H=H, method=method, duration=duration, record_every=record_every)
+    if master.strong is not None:
+        info["strong"] = master.strong.stats.__dict__.copy()
     if has_bridge:
         info["passage"] = bridge_passage(info, duration)
     return CosimResult(vehicles=[res[vehicle_name(k)] for k in range(n_vehicles)],
