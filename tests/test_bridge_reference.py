@@ -71,21 +71,23 @@ def test_the_reference_sees_the_wheelsets_mass_on_the_deck(references):
     assert ea_without > 0.03 > 5 * ea_with, (ea_without, ea_with)
 
 
-def test_strong_coupling_converges_at_second_order_and_meets_the_bound_at_four_times_the_step(references):
-    """Iterated with rollback and interpolated inputs, the coupling's acceleration error falls by
-    about 4 per halving of H, and it meets 0.2 % of the peak acceleration at H = 1 ms, four times
-    the 0.25 ms Gauss-Seidel needs (it misses the bound at 1 ms by far)."""
-    ref_times, ref, _ = references[300.0]
+@pytest.mark.parametrize("kmh", [200.0, 300.0])
+def test_strong_coupling_converges_at_second_order_and_meets_the_bound_at_four_times_the_step(references, kmh):
+    """Iterated with rollback, interpolated inputs and the steps split where a wheelset enters or
+    leaves the span, the coupling's acceleration error falls by about 4 per halving of H, and it
+    meets 0.2 % of the peak acceleration at H = 2 ms; Gauss-Seidel misses the bound at 1 ms, so
+    it needs 0.5 ms or less: a step at least 4 times shorter."""
+    ref_times, ref, _ = references[kmh]
     errs = {}
     for H in (2e-3, 1e-3, 5e-4):
-        r = cosimulate(1, 300.0, T, bridge=True, H=H, lead_in=LEAD_IN, method="strong")
+        r = cosimulate(1, kmh, T, bridge=True, H=H, lead_in=LEAD_IN, method="strong")
         errs[H] = errors(r, ref_times, ref)
         assert r.info["strong"]["max_iterations"] > 1            # the steps were repeated
     ea = np.array([errs[H][1] for H in (2e-3, 1e-3, 5e-4)])
     order = np.log2(ea[:-1] / ea[1:])
     assert np.all(order > 1.6), (errs, order)
-    assert errs[1e-3][1] < 0.002 and errs[1e-3][0] < 0.001, errs
-    gs = errors(cosimulate(1, 300.0, T, bridge=True, H=1e-3, lead_in=LEAD_IN), ref_times, ref)
+    assert errs[2e-3][1] < 0.002 and errs[2e-3][0] < 0.001, errs
+    gs = errors(cosimulate(1, kmh, T, bridge=True, H=1e-3, lead_in=LEAD_IN), ref_times, ref)
     assert gs[1] > 0.002, gs
 
 

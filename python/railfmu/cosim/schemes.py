@@ -52,10 +52,14 @@ class StrongCoupling:
     iterations, relative to each value's largest magnitude so far (dimensionless);
     ``max_iterations`` per step (a step that has not converged by then raises SimulationError);
     ``interpolate``: set input derivatives (second order), or hold each input over the step at
-    the estimate of its value at t + H (implicit, iteration alone: first order)."""
+    the estimate of its value at t + H (implicit, iteration alone: first order). ``breaks``:
+    instants (s) where an exchanged value has a kink or a jump (a wheelset entering or leaving
+    the span): a step that contains one is taken as two, split there, so that no interpolation
+    spans it."""
     tolerance: float = 1e-6
     max_iterations: int = 20
     interpolate: bool = True
+    breaks: Sequence[float] = ()
     stats: StrongStats = field(default_factory=StrongStats)
 
     def __post_init__(self) -> None:
@@ -73,14 +77,27 @@ class StrongCoupling:
                                           "(it cannot repeat a step)")
         self._parts = list(parts)
         self._prev: np.ndarray | None = None
+        self._prev_h = 0.0
+        self._breaks = np.sort(np.asarray(self.breaks, float))
         self._peak = np.abs(Y).copy()
         self.stats = StrongStats()
 
     def step(self, Y: np.ndarray, t: float, H: float) -> None:
         """One communication step from t (s) over H (s): Y holds the outputs at t on entry and
-        those at t + H on return."""
+        those at t + H on return (split at the breaks inside it)."""
+        b = self._breaks
+        eps = 1e-9 * H
+        inside = b[(b > t + eps) & (b < t + H - eps)]
+        points = [t, *inside.tolist(), t + H]
+        for ta, tb in zip(points[:-1], points[1:]):
+            self._step(Y, ta, tb - ta)
+
+    def _step(self, Y: np.ndarray, t: float, H: float) -> None:
         Y0 = Y.copy()
-        end = Y0 + (Y0 - self._prev) if self._prev is not None and len(self._prev) == len(Y0) else Y0.copy()
+        if self._prev is not None:
+            end = Y0 + (Y0 - self._prev) * (H / self._prev_h)     # linear extrapolation from t - h_prev, t
+        else:
+            end = Y0.copy()
         states = [c.get_state() for c, *_ in self._parts]
         tol, peak = self.tolerance, self._peak
         try:
@@ -113,5 +130,5 @@ class StrongCoupling:
         s.steps += 1
         s.iterations += it
         s.max_iterations = max(s.max_iterations, it)
-        self._prev = Y0
+        self._prev, self._prev_h = Y0, H
         Y[:] = end

@@ -10,6 +10,7 @@ vehicle holds its rail inputs over a step, so either scheme is first-order accur
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 import warnings
 from dataclasses import dataclass, field
@@ -202,6 +203,16 @@ def bridge_passage(info: Mapping, duration: float) -> list[tuple[float, float]]:
     return out
 
 
+def span_events(info: Mapping) -> list[float]:
+    """The instants (s, from 0) at which a wheelset enters (x = 0) or leaves (x = L) the span:
+    the rail's slope under it jumps there, and the wheel-rail forces step."""
+    v, L = info["speed"], float(info["bridge"]["L"])
+    if v == 0:
+        return []
+    xs = [x0 + o for x0 in info["x_0"] for o in info["wheelset_offsets"]]
+    return sorted({t for x in xs for t in ((0.0 - x) / v, (L - x) / v) if t > 0})
+
+
 def default_duration(info: Mapping, tail: float = 1.0) -> float:
     """Time (s) until the last wheelset has left the bridge, plus `tail` s of free vibration."""
     passage = bridge_passage(info, math.inf)
@@ -269,6 +280,11 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
         else:
             record[c.name] = list(track_record or TRACK_RECORD)
             n_tracks += 1
+    if method == "strong" and has_bridge:
+        # split the steps at the span's entries and exits (unless the caller gave breaks)
+        strong = strong or StrongCoupling()
+        if not len(strong.breaks):
+            strong = dataclasses.replace(strong, breaks=tuple(span_events(info)))
     master = Master(components, connections, H=H, method=method, record=record, strong=strong)
     bar = None
     if progress:
