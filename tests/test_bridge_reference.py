@@ -12,7 +12,7 @@ import pytest
 
 from monolithic_bridge import Crossing, MonolithicBridge
 from railfmu.core.errors import SimulationError
-from railfmu.cosim import StrongCoupling, build_system, cosimulate
+from railfmu.cosim import CouplingWarning, StrongCoupling, build_system, cosimulate
 
 LEAD_IN = 10.0
 T = 0.8          # s: one vehicle has left the 25 m span at 200 km/h and more
@@ -107,3 +107,33 @@ def test_strong_coupling_that_does_not_converge_says_so():
     for bad, match in (({"tolerance": 0.0}, "tolerance"), ({"max_iterations": 0}, "max_iterations")):
         with pytest.raises(ValueError, match=match):
             StrongCoupling(**bad)
+
+
+def force_error(r, ref_times: np.ndarray, ref: dict, events: np.ndarray) -> float:
+    """Largest error (N) of the wheelsets' rail forces against the reference, leaving out the
+    instants of entry and exit themselves (where the force has two values)."""
+    idx = np.searchsorted(ref_times, r.time - 1e-12)
+    keep = np.min(np.abs(r.time[:, None] - events[None, :]), axis=1) > 1e-9
+    return max(float(np.max(np.abs(r.vehicles[0][f"wheelset[{j}].railFz"] - ref["railFz"][j - 1][idx])[keep]))
+               for j in range(1, 5))
+
+
+def test_jacobi_passes_the_span_entry_force_step_on_late_and_says_so(references):
+    """The wheel-rail force steps where a wheelset enters or leaves the span (the rail's slope
+    jumps): the reference's largest step is over 1 kN at 300 km/h. Jacobi shows it one step late,
+    so its largest force error stays near that step as H falls, and the run warns; Gauss-Seidel's
+    falls with H."""
+    ref_times, ref, x0 = references[300.0]
+    model = MonolithicBridge(Crossing(x0=(x0,), v=300.0 / 3.6))
+    ev = np.array(model.breaks(T))
+    both = model.solve(np.concatenate([[0.0], np.column_stack([ev - 1e-7, ev + 1e-7]).ravel()]))["railFz"][:, 1:]
+    step = float(np.max(np.abs(both[:, 1::2] - both[:, 0::2])))
+    assert step > 1e3
+    jac, gs = [], []
+    for H in (1e-3, 2.5e-4):
+        with pytest.warns(CouplingWarning, match="jacobi on a bridge: .* one communication step late"):
+            jac.append(force_error(cosimulate(1, 300.0, T, bridge=True, H=H, lead_in=LEAD_IN, method="jacobi"),
+                                   ref_times, ref, ev))
+        gs.append(force_error(cosimulate(1, 300.0, T, bridge=True, H=H, lead_in=LEAD_IN), ref_times, ref, ev))
+    assert jac[1] > 0.5 * step and jac[1] > 0.8 * jac[0], (jac, step)
+    assert gs[1] < gs[0] / 3 and gs[1] < 0.05 * step, gs

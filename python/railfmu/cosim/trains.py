@@ -203,6 +203,14 @@ def bridge_passage(info: Mapping, duration: float) -> list[tuple[float, float]]:
     return out
 
 
+#: what a Jacobi run on a bridge misleads about (measured in the README, "Coupling schemes")
+JACOBI_SPAN_WARNING = ("jacobi on a bridge: where a wheelset enters or leaves the span the rail's slope jumps, and "
+                       "the wheel-rail forces (railFz, P_1, P_2) step with it (by up to a few kN); Jacobi passes "
+                       "that step on one communication step late, so the forces' largest error there does not fall "
+                       "with H. The deck's response converges; for the wheel-rail forces use method 'gauss-seidel' "
+                       "or 'strong'")
+
+
 def span_events(info: Mapping) -> list[float]:
     """The instants (s, from 0) at which a wheelset enters (x = 0) or leaves (x = L) the span:
     the rail's slope under it jumps there, and the wheel-rail forces step."""
@@ -269,6 +277,8 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
     positive("duration", duration, "s")
     if has_bridge:
         check_bridge_reached(info, duration)
+        if method == "jacobi":
+            warnings.warn(JACOBI_SPAN_WARNING, CouplingWarning, stacklevel=2)
     record: dict[str, list[str]] = {}
     n_tracks = 0
     for c in components:
