@@ -186,7 +186,8 @@ def _common(p: argparse.ArgumentParser, vehicles: int, runs: bool = True) -> Non
     p.add_argument("--lead-in", type=float, default=10.0, help="distance of the first wheelset before the bridge / track origin at t = 0 [m]")
     p.add_argument("--H", type=float, default=1e-3, help="communication step [s] (default 0.001)")
     if runs:
-        p.add_argument("--method", choices=("gauss-seidel", "jacobi"), default="gauss-seidel")
+        p.add_argument("--method", choices=("gauss-seidel", "jacobi", "strong"), default="gauss-seidel",
+                       help="coupling scheme: strong iterates each step (second order; README, Coupling schemes)")
     else:
         p.add_argument("--method", default=None, help=argparse.SUPPRESS)
     p.add_argument("--set", action="append", metavar="NAME=VALUE", help="vehicle parameter or start value, SI units")
