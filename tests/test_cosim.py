@@ -234,12 +234,18 @@ def test_cli_bridge_and_track(tmp_path):
     assert s["max_deflection_m"] > 0 and s["deck_limit_ms2"] == 3.5 and abs(s["nadal_limit"] - 1.20) < 0.005
     for f in ("bridge_response.png", "wheel_loads.png", "bridge.csv", "vehicle02.csv"):
         assert (tmp_path / "b" / f).stat().st_size > 0
-    assert main(["bridge", "--vehicles", "2", "--speeds", "200:300:50", "--out", str(tmp_path / "r")]) == 0
+    assert main(["bridge", "--vehicles", "2", "--speeds", "200:300:50", "--refine", "20", "--deck", "direct",
+                 "--out", str(tmp_path / "r")]) == 0
     res = json.loads((tmp_path / "r" / "resonance.json").read_text())
-    assert res["speeds_kmh"] == [200.0, 250.0, 300.0] and len(res["peak_acceleration_ms2"]) == 3
+    grid = [s for s, refined in zip(res["speeds_kmh"], res["refined"]) if not refined]
+    assert grid == [200.0, 250.0, 300.0] and len(res["peak_acceleration_ms2"]) == len(res["speeds_kmh"]) > 3
+    assert res["deck_limit_ms2"] == 5.0 and "unconfirmed" in res["deck_limit_source"]
+    best = max(zip(res["peak_acceleration_ms2"], res["speeds_kmh"]))
+    assert (res["largest"]["acceleration_ms2"], res["largest"]["speed_kmh"]) == best
     assert (tmp_path / "r" / "resonance.png").stat().st_size > 0
     assert main(["track", "--speed", "200", "--duration", "3", "--settle", "1", "--out", str(tmp_path / "t")]) == 0
     t = json.loads((tmp_path / "t" / "summary.json").read_text())
     assert t["vehicles"][0]["Wz_lateral"] > 0
     assert main(["bridge", "--vehicles", "17", "--out", str(tmp_path / "x")]) == 2     # clear error, no traceback
     assert main(["bridge", "--speeds", "300:200:10", "--out", str(tmp_path / "x")]) == 2
+    assert main(["bridge", "--speeds", "200:300:50", "--refine", "0", "--out", str(tmp_path / "x")]) == 2

@@ -96,18 +96,28 @@ def plot_wheels(res, path: Path, nadal: float, title: str) -> Path:
     return save_figure(fig, path, dpi=110)
 
 
-def plot_resonance(speeds_kmh, peaks, res_speeds, path: Path, title: str) -> Path:
-    """Peak deck acceleration (m/s^2) against speed (km/h), the resonance speeds (i, m/s) marked, to
-    a PNG file."""
+def plot_resonance(speeds_kmh, peaks, res_speeds, path: Path, title: str, *, refined=None,
+                   deck_limit: tuple[float, str] | None = (DECK_LIMIT_BALLASTED, "ballasted-deck limit 3.5 m/s²")) -> Path:
+    """Peak deck acceleration (m/s^2) against speed (km/h), the resonance speeds n0 s / i (i,
+    m/s; s the regular load spacing, not the flange clearance d) marked, to a PNG file.
+    refined: the refined local maxima (ResonancePeak), marked and labelled; deck_limit: (value
+    m/s^2, label) of the deck-acceleration limit to draw, or None (no limit applies)."""
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 4.5))
     ax.plot(speeds_kmh, peaks, "o-", ms=3)
     for i, v in res_speeds:
         ax.axvline(v * KMH, color="g", ls=":", lw=1)
-        ax.text(v * KMH, ax.get_ylim()[1] * 0.95, f" n0·d/{i}", color="g", fontsize=8, va="top")
-    k = int(np.argmax(peaks))
-    ax.plot([speeds_kmh[k]], [peaks[k]], "r*", ms=12, label=f"largest: {peaks[k]:.2f} m/s² at {speeds_kmh[k]:g} km/h")
-    ax.axhline(DECK_LIMIT_BALLASTED, color="r", ls="--", lw=1, label="ballasted-deck limit 3.5 m/s²")
+        ax.text(v * KMH, ax.get_ylim()[1] * 0.95, f" n0·s/{i}", color="g", fontsize=8, va="top")
+    if refined:
+        for k, p in enumerate(refined):
+            ax.plot([p.speed_kmh], [p.peak_acceleration], "r*" if k == 0 else "rx", ms=12 if k == 0 else 7,
+                    label=f"{'largest' if k == 0 else 'local'} peak: {p.peak_acceleration:.2f} m/s² at "
+                          f"{p.speed_kmh:.1f} km/h (±{(p.bracket_kmh[1] - p.bracket_kmh[0]) / 2:.1f})")
+    else:
+        k = int(np.argmax(peaks))
+        ax.plot([speeds_kmh[k]], [peaks[k]], "r*", ms=12, label=f"largest: {peaks[k]:.2f} m/s² at {speeds_kmh[k]:g} km/h")
+    if deck_limit is not None:
+        ax.axhline(deck_limit[0], color="r", ls="--", lw=1, label=deck_limit[1])
     ax.set_xlabel("speed [km/h]")
     ax.set_ylabel("peak midspan acceleration [m/s²]")
     ax.set_title(title)

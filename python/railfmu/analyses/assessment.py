@@ -15,8 +15,14 @@ import numpy as np
 from ..core.errors import ParameterError
 from ..core.fmu import WHEELSETS
 
-#: EN 1991-2 peak deck acceleration limit for ballasted decks, m/s^2 (docs/references.md: verify)
+#: EN 1991-2 peak deck acceleration limit for ballasted decks, m/s^2 (EN 1990 A2.4.4.2.1 as
+#: quoted by secondary sources; docs/references.md: unconfirmed against the standard's text)
 DECK_LIMIT_BALLASTED = 3.5
+#: the same for decks with directly fastened track, m/s^2 (likewise unconfirmed)
+DECK_LIMIT_DIRECT = 5.0
+#: the limits by deck type, with what a figure or a report says of their source
+DECK_LIMITS = {"ballasted": DECK_LIMIT_BALLASTED, "direct": DECK_LIMIT_DIRECT}
+DECK_LIMIT_SOURCE = "EN 1990 A2.4.4.2.1 (via EN 1991-2), as quoted by secondary sources: unconfirmed"
 #: EN 14363 / UIC 518 acceptance value of Y/Q as a 2 m sliding mean (docs/references.md: checked)
 YQ_ACCEPTANCE = 0.8
 

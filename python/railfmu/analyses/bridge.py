@@ -5,15 +5,17 @@ km/h where the names say so. Limits and formulas: railfmu.analyses.assessment, d
 from __future__ import annotations
 
 import math
-from typing import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
 from ..core.fmu import WHEELSETS
 from ..core.units import KMH
-from ..cosim.trains import BRIDGE_RECORD, CosimResult, cosimulate, start_values_of
+from ..core.validation import positive
+from ..cosim.trains import BRIDGE_RECORD, VEHICLE_SPACING, CosimResult, cosimulate, start_values_of
 from .assessment import (DECK_LIMIT_BALLASTED, YQ_ACCEPTANCE, bridge_frequencies, deck_acceleration, nadal_limit,
-                         sliding_mean, y_over_q)
+                         resonance_speeds, sliding_mean, y_over_q)
 
 #: the vehicle outputs a bridge summary reads (wheel loads and forces)
 WHEEL_RECORD = [f"wheelset[{j}].{s}" for j in WHEELSETS for s in ("P_1", "P_2", "P_h1", "P_h2", "F_y1", "F_y2")]
@@ -61,6 +63,10 @@ def bridge_summary(res: CosimResult, f_cut: float | None, flange_angle: float, f
                 YQ_acceptance_2m=YQ_ACCEPTANCE, min_wheel_load_N=q_min, max_wheel_load_N=q_max)
 
 
+#: the fields of a resonance curve's rows
+CURVE_DTYPE = [("speed_kmh", float), ("peak_acceleration", float), ("peak_deflection", float), ("max_YQ", float)]
+
+
 def resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], duration: float | None = None, *,
                     bridge: Mapping[str, float] | None = None, track_at=None, flange_angle: float = 70.0,
                     flange_mu: float = 0.36, on_speed=None, **cosim_kwargs) -> np.ndarray:
@@ -69,15 +75,140 @@ def resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], duration: floa
     array speed_kmh, peak_acceleration, peak_deflection, max_YQ. track_at(speed m/s) gives each
     crossing's track (None: rigid); on_speed(row) is called after each speed; cosim_kwargs go to
     cosimulate (H, method, lead_in, vehicle_start_values)."""
-    f_cut = acceleration_cutoff(deck_frequencies(bridge))
+    crossing = crossing_peaks(n_vehicles, duration, bridge=bridge, track_at=track_at, flange_angle=flange_angle,
+                              flange_mu=flange_mu, **cosim_kwargs)
     rows = []
     for s in speeds_kmh:
-        track = track_at(s / KMH) if track_at is not None else None
-        r = cosimulate(n_vehicles, float(s), duration, bridge=dict(bridge or {}), track=track,
-                       vehicle_record=WHEEL_RECORD, bridge_record=BRIDGE_RECORD, **cosim_kwargs)
-        sm = bridge_summary(r, f_cut, flange_angle, flange_mu)
-        rows.append((s, sm["max_deck_acceleration_ms2"], sm["max_deflection_m"], sm["max_YQ"]))
+        rows.append(crossing(float(s)))
         if on_speed is not None:
             on_speed(rows[-1])
-    return np.array(rows, dtype=[("speed_kmh", float), ("peak_acceleration", float), ("peak_deflection", float),
-                                 ("max_YQ", float)])
+    return np.array(rows, dtype=CURVE_DTYPE)
+
+
+def crossing_peaks(n_vehicles: int, duration: float | None = None, *, bridge: Mapping[str, float] | None = None,
+                   track_at=None, flange_angle: float = 70.0, flange_mu: float = 0.36,
+                   **cosim_kwargs) -> Callable[[float], tuple]:
+    """A function of the speed (km/h) that runs one crossing and returns its row of a resonance
+    curve (speed_kmh, peak_acceleration m/s^2, peak_deflection m, max_YQ); arguments as
+    resonance_curve."""
+    f_cut = acceleration_cutoff(deck_frequencies(bridge))
+
+    def crossing(speed_kmh: float) -> tuple:
+        track = track_at(speed_kmh / KMH) if track_at is not None else None
+        r = cosimulate(n_vehicles, speed_kmh, duration, bridge=dict(bridge or {}), track=track,
+                       vehicle_record=WHEEL_RECORD, bridge_record=BRIDGE_RECORD, **cosim_kwargs)
+        sm = bridge_summary(r, f_cut, flange_angle, flange_mu)
+        return (speed_kmh, sm["max_deck_acceleration_ms2"], sm["max_deflection_m"], sm["max_YQ"])
+    return crossing
+
+
+def golden_section_max(f: Callable[[float], float], lo: float, hi: float, tol: float) -> list[tuple[float, float]]:
+    """Golden-section search for the maximum of f on [lo, hi] until the bracket is at most
+    `tol` wide; returns every (x, f(x)) evaluated (the maximum among them lies in the last
+    bracket, within `tol` of the maximum of a unimodal f)."""
+    g = (math.sqrt(5.0) - 1.0) / 2.0
+    a, b = float(lo), float(hi)
+    c, d = b - g * (b - a), a + g * (b - a)
+    fc, fd = f(c), f(d)
+    seen = [(c, fc), (d, fd)]
+    while b - a > tol:
+        if fc >= fd:               # the maximum lies in [a, d]
+            b, d, fd = d, c, fc
+            c = b - g * (b - a)
+            fc = f(c)
+            seen.append((c, fc))
+        else:                      # in [c, b]
+            a, c, fc = c, d, fd
+            d = a + g * (b - a)
+            fd = f(d)
+            seen.append((d, fd))
+    return seen
+
+
+@dataclass(frozen=True)
+class ResonancePeak:
+    """A local maximum of the peak deck acceleration against speed, refined: the speed (km/h)
+    and value (m/s^2) of the best crossing found, the bracket (km/h) the maximum lies in, and
+    whether the maximum was at an end of the speeds asked for (it may lie beyond)."""
+    speed_kmh: float
+    peak_acceleration: float
+    bracket_kmh: tuple[float, float]
+    at_edge: bool
+
+
+@dataclass
+class ResonanceCurve:
+    """A resonance curve with its local maxima refined: ``points`` the crossings run (grid and
+    refinement, sorted by speed; fields as resonance_curve, and ``refined``), ``peaks`` the
+    refined local maxima (largest first), ``spacing_m`` the train's regular load spacing s (m)
+    and ``resonance_speeds_kmh`` the speeds n0 s / i (i, km/h) inside the speeds asked for."""
+    points: np.ndarray
+    peaks: list[ResonancePeak]
+    n0_hz: float
+    spacing_m: float
+    resonance_speeds_kmh: list[tuple[int, float]] = field(default_factory=list)
+
+    @property
+    def largest(self) -> ResonancePeak:
+        return self.peaks[0]
+
+
+def local_maxima(values: np.ndarray) -> list[int]:
+    """Indices of the local maxima of a sequence (an end counts when it is above its neighbour;
+    of a plateau, its first point)."""
+    v = np.asarray(values, float)
+    n = len(v)
+    if n == 1:
+        return [0]
+    out = []
+    for k in range(n):
+        left = v[k] > v[k - 1] if k > 0 else True
+        right = v[k] >= v[k + 1] if k < n - 1 else True
+        if left and right:
+            out.append(k)
+    return out
+
+
+def refined_resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], duration: float | None = None, *,
+                            refine_kmh: float = 1.0, spacing: float = VEHICLE_SPACING,
+                            bridge: Mapping[str, float] | None = None, on_speed=None, **kwargs) -> ResonanceCurve:
+    """The resonance curve over `speeds_kmh` (km/h, increasing), each local maximum of the peak
+    deck acceleration then refined by golden-section search between its two neighbours until
+    the speed is known to `refine_kmh` km/h or better. spacing: the train's regular vehicle
+    spacing s (m, cosimulate's), whose speeds n0 s / i are listed. Other arguments as
+    resonance_curve (duration, track_at, flange_angle, flange_mu, H, method, lead_in, ...)."""
+    positive("refine_kmh", refine_kmh, "km/h")
+    speeds = [float(s) for s in speeds_kmh]
+    if any(b <= a for a, b in zip(speeds[:-1], speeds[1:])):
+        raise ValueError("speeds_kmh: give increasing speeds")
+    crossing = crossing_peaks(n_vehicles, duration, bridge=bridge, spacing=spacing, **kwargs)
+    rows: list[tuple] = []
+    refined: list[bool] = []
+
+    def run(s: float, is_refinement: bool) -> tuple:
+        row = crossing(s)
+        rows.append(row)
+        refined.append(is_refinement)
+        if on_speed is not None:
+            on_speed(row)
+        return row
+    grid = [run(s, False) for s in speeds]
+    acc = np.array([r[1] for r in grid])
+    peaks = []
+    for k in local_maxima(acc):
+        lo, hi = speeds[max(k - 1, 0)], speeds[min(k + 1, len(speeds) - 1)]
+        found = [(speeds[k], acc[k])]
+        if hi - lo > refine_kmh:
+            found += golden_section_max(lambda s: run(s, True)[1], lo, hi, refine_kmh)
+        best = max(found, key=lambda p: p[1])
+        # the bracket: the neighbours of the best point among those evaluated in [lo, hi]
+        xs = sorted({x for x, _ in found} | {lo, hi})
+        i = xs.index(best[0])
+        bracket = (xs[max(i - 1, 0)], xs[min(i + 1, len(xs) - 1)])
+        peaks.append(ResonancePeak(best[0], float(best[1]), bracket, k in (0, len(speeds) - 1) and len(speeds) > 1))
+    peaks.sort(key=lambda p: -p.peak_acceleration)
+    order = np.argsort([r[0] for r in rows], kind="stable")
+    pts = np.array([rows[i] + (refined[i],) for i in order], dtype=CURVE_DTYPE + [("refined", bool)])
+    n0 = float(deck_frequencies(bridge)[0])
+    rs = [(i, v * KMH) for i, v in resonance_speeds(n0, spacing, speeds[0] / KMH, speeds[-1] / KMH)]
+    return ResonanceCurve(points=pts, peaks=peaks, n0_hz=n0, spacing_m=float(spacing), resonance_speeds_kmh=rs)

@@ -11,8 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analyses.assessment import DECK_LIMIT_BALLASTED, resonance_speeds, track_summary
-from ..analyses.bridge import acceleration_cutoff, bridge_summary, deck_frequencies, resonance_curve
+from ..analyses.assessment import DECK_LIMIT_SOURCE, DECK_LIMITS, track_summary
+from ..analyses.bridge import acceleration_cutoff, bridge_summary, deck_frequencies, refined_resonance_curve
 from ..core.results import write_csv
 from ..core.units import KMH
 from ..core.validation import speed_grid
@@ -66,28 +66,43 @@ def cmd_bridge(args: argparse.Namespace) -> int:
         speeds = parse_speeds(args.speeds)
 
         def show(row) -> None:
-            print(f"{row[0]:6.0f} km/h  peak acceleration {row[1]:6.3f} m/s²  peak deflection {row[2] * 1e3:6.3f} mm")
-        arr = resonance_curve(args.vehicles, speeds, args.duration, bridge=bp, track_at=lambda v: _track_arg(args, v),
-                              flange_angle=args.flange_angle, flange_mu=args.flange_mu, on_speed=show, **common)
+            print(f"{row[0]:6.1f} km/h  peak acceleration {row[1]:6.3f} m/s²  peak deflection {row[2] * 1e3:6.3f} mm")
+        curve = refined_resonance_curve(args.vehicles, speeds, args.duration, refine_kmh=args.refine, bridge=bp,
+                                        track_at=lambda v: _track_arg(args, v), flange_angle=args.flange_angle,
+                                        flange_mu=args.flange_mu, on_speed=show, **common)
+        arr = curve.points
         csv = write_csv(arr, out / "resonance.csv")
-        rs = resonance_speeds(freqs[0], VEHICLE_SPACING, speeds[0] / KMH, speeds[-1] / KMH)
-        fig = plot_resonance(arr["speed_kmh"], arr["peak_acceleration"], rs, out / "resonance.png",
-                             f"{args.vehicles} vehicles on a {args.span:g} m span, n0 = {freqs[0]:.2f} Hz")
-        k = int(np.argmax(arr["peak_acceleration"]))
-        summary = dict(n0_hz=float(freqs[0]), speeds_kmh=arr["speed_kmh"].tolist(),
-                       peak_acceleration_ms2=arr["peak_acceleration"].tolist(),
-                       largest=dict(speed_kmh=float(arr["speed_kmh"][k]), acceleration_ms2=float(arr["peak_acceleration"][k])),
-                       resonance_speeds_kmh={str(i): v * KMH for i, v in rs}, deck_limit_ms2=DECK_LIMIT_BALLASTED)
+        limit = DECK_LIMITS[args.deck]
+        fig = plot_resonance(arr["speed_kmh"], arr["peak_acceleration"], [(i, v / KMH) for i, v in curve.resonance_speeds_kmh],
+                             out / "resonance.png",
+                             f"{args.vehicles} vehicles on a {args.span:g} m span, n0 = {freqs[0]:.2f} Hz, s = {VEHICLE_SPACING:g} m",
+                             refined=curve.peaks,
+                             deck_limit=(limit, f"{args.deck} deck limit {limit:g} m/s² (EN 1990 A2.4.4.2.1, unconfirmed)"))
+        big = curve.largest
+        summary = dict(n0_hz=float(freqs[0]), spacing_m=curve.spacing_m, speeds_kmh=arr["speed_kmh"].tolist(),
+                       peak_acceleration_ms2=arr["peak_acceleration"].tolist(), refined=arr["refined"].tolist(),
+                       refine_kmh=args.refine,
+                       peaks=[dict(speed_kmh=p.speed_kmh, acceleration_ms2=p.peak_acceleration,
+                                   bracket_kmh=list(p.bracket_kmh), at_edge=p.at_edge) for p in curve.peaks],
+                       largest=dict(speed_kmh=big.speed_kmh, acceleration_ms2=big.peak_acceleration),
+                       resonance_speeds_kmh={str(i): v for i, v in curve.resonance_speeds_kmh},
+                       deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE)
         (out / "resonance.json").write_text(json.dumps(summary, indent=2))
-        print(f"n0 = {freqs[0]:.3f} Hz; resonance speeds n0*{VEHICLE_SPACING:g} m/i: "
-              + ", ".join(f"{v * KMH:.0f} km/h (i={i})" for i, v in rs))
-        print(f"largest peak acceleration {summary['largest']['acceleration_ms2']:.3f} m/s² at "
-              f"{summary['largest']['speed_kmh']:g} km/h (limit {DECK_LIMIT_BALLASTED} m/s²)")
+        print(f"n0 = {freqs[0]:.3f} Hz; resonance speeds n0*s/i (s = {VEHICLE_SPACING:g} m): "
+              + ", ".join(f"{v:.0f} km/h (i={i})" for i, v in curve.resonance_speeds_kmh))
+        for p in curve.peaks:
+            edge = " (at the end of the speeds: the maximum may lie beyond)" if p.at_edge else ""
+            print(f"peak {p.peak_acceleration:.3f} m/s² at {p.speed_kmh:.1f} km/h "
+                  f"(within {p.bracket_kmh[0]:.1f}-{p.bracket_kmh[1]:.1f}){edge}")
+        print(f"largest peak acceleration {big.peak_acceleration:.3f} m/s² at {big.speed_kmh:.1f} km/h "
+              f"({args.deck} deck limit {limit:g} m/s², unconfirmed)")
         print(f"wrote {csv}, {fig}, {out / 'resonance.json'}")
         return 0
     track = _track_arg(args, args.speed / KMH)
     r = cosimulate(args.vehicles, args.speed, args.duration, bridge=bp, track=track, **common, progress=args.progress)
     sm = bridge_summary(r, f_cut, args.flange_angle, args.flange_mu)
+    limit = DECK_LIMITS[args.deck]
+    sm.update(deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE)
     sm.update(n0_hz=float(freqs[0]), vehicles=args.vehicles, span_m=args.span,
               acceleration_low_pass_hz=f_cut, duration_s=r.info["duration"], H_s=args.H, method=args.method)
     write_csv(r.bridge, out / "bridge.csv")
@@ -100,8 +115,8 @@ def cmd_bridge(args: argparse.Namespace) -> int:
     print(f"bridge   L = {args.span:g} m, n0 = {freqs[0]:.3f} Hz; {args.vehicles} vehicles at {args.speed:g} km/h, "
           f"{r.info['duration']:.2f} s simulated, H = {args.H * 1e3:g} ms ({args.method})")
     print(f"midspan  max deflection {sm['max_deflection_m'] * 1e3:.3f} mm, max |acceleration| "
-          f"{sm['max_deck_acceleration_ms2']:.3f} m/s² (ballasted-deck limit {DECK_LIMIT_BALLASTED} m/s²: "
-          f"{'exceeded' if sm['max_deck_acceleration_ms2'] > DECK_LIMIT_BALLASTED else 'met'})")
+          f"{sm['max_deck_acceleration_ms2']:.3f} m/s² ({args.deck} deck limit {limit:g} m/s², unconfirmed: "
+          f"{'exceeded' if sm['max_deck_acceleration_ms2'] > limit else 'met'})")
     print(f"wheels   Q from {sm['min_wheel_load_N'] / 1e3:.1f} to {sm['max_wheel_load_N'] / 1e3:.1f} kN; max Y/Q "
           f"{sm['max_YQ']:.3f} (Nadal limit {sm['nadal_limit']:.2f}), max 2 m mean {sm['max_YQ_2m_mean']:.3f} (0.8)")
     print(f"wrote {out / 'bridge.csv'}, vehicle*.csv, {f1}, {f2}, {out / 'summary.json'}")
@@ -208,6 +223,10 @@ def add_cosim_commands(sub) -> None:
     b.add_argument("--profile", help="measured track profile CSV (columns s, alignment, level[, crossLevel])")
     b.add_argument("--flange-angle", type=float, default=70.0, help="flange angle for the Nadal limit [deg]")
     b.add_argument("--flange-mu", type=float, default=0.36, help="flange friction coefficient for the Nadal limit")
+    b.add_argument("--refine", type=float, default=1.0,
+                   help="with --speeds: refine each local maximum to this speed step [km/h] (default 1)")
+    b.add_argument("--deck", choices=tuple(DECK_LIMITS), default="ballasted",
+                   help="track on the deck, for the deck-acceleration limit (default ballasted)")
     b.add_argument("--out", default="bridge_run", help="output directory")
     _common(b, 8)
     b.set_defaults(func=cmd_bridge)
