@@ -12,7 +12,7 @@ import pytest
 
 from monolithic_bridge import Crossing, MonolithicBridge
 from railfmu.core.errors import SimulationError
-from railfmu.cosim import CouplingWarning, StrongCoupling, build_system, cosimulate
+from railfmu.cosim import CouplingError, CouplingWarning, Master, StrongCoupling, TrackSpec, build_system, cosimulate
 
 LEAD_IN = 10.0
 T = 0.8          # s: one vehicle has left the 25 m span at 200 km/h and more
@@ -137,3 +137,28 @@ def test_jacobi_passes_the_span_entry_force_step_on_late_and_says_so(references)
         gs.append(force_error(cosimulate(1, 300.0, T, bridge=True, H=H, lead_in=LEAD_IN), ref_times, ref, ev))
     assert jac[1] > 0.5 * step and jac[1] > 0.8 * jac[0], (jac, step)
     assert gs[1] < gs[0] / 3 and gs[1] < 0.05 * step, gs
+
+
+def test_strong_coupling_options_and_components_are_checked():
+    comps, conns, _ = build_system(1, 70.0, bridge=True)
+    with pytest.raises(ValueError, match="strong: coupling options given for method 'jacobi'"):
+        Master(comps, conns, method="jacobi", strong=StrongCoupling())
+
+    class NoState:
+        name = "profile"
+    comps, conns, _ = build_system(1, 70.0, bridge=True)
+    bare = NoState()
+    bare.variables = {}
+    with pytest.raises(CouplingError, match="method 'strong': profile has no get_state, set_state, free_state"):
+        Master(comps + [bare], conns, method="strong")
+
+
+def test_strong_coupling_runs_a_bridge_with_an_irregular_track():
+    """With a Track between bridge and vehicle (base inputs interpolated too) strong coupling at
+    2 ms follows Gauss-Seidel at 0.25 ms: the deck to 0.5 % of its peak acceleration."""
+    kw = dict(bridge=True, track=TrackSpec("low", seed=2), lead_in=LEAD_IN)
+    s = cosimulate(1, 250.0, 0.6, H=2e-3, method="strong", **kw)
+    g = cosimulate(1, 250.0, 0.6, H=2.5e-4, record_every=8, **kw)
+    assert np.allclose(s.time, g.time)
+    pk = np.max(np.abs(g.bridge["midspan.az"]))
+    assert np.max(np.abs(s.bridge["midspan.az"] - g.bridge["midspan.az"])) < 0.005 * pk

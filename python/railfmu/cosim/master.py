@@ -21,7 +21,7 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 
 from ..core.validation import close_matches, one_of, positive, positive_int
-from .schemes import StrongCoupling
+from .schemes import STRONG_INTERFACE, StrongCoupling
 
 
 class CouplingError(ValueError):
@@ -140,7 +140,13 @@ class Master:
         self.components = {c.name: c for c in components}
         self.connections = list(connections)
         self.H, self.method = float(H), method
+        if strong is not None and method != "strong":
+            raise ValueError(f"strong: coupling options given for method {method!r}; use method='strong'")
         self.strong = (strong or StrongCoupling()) if method == "strong" else None
+        for c in components if self.strong is not None else ():
+            missing = [w for w in STRONG_INTERFACE if not hasattr(c, w)]
+            if missing:
+                raise CouplingError(f"method 'strong': {c.name} has no {', '.join(missing)} (it cannot repeat a step)")
         for w in validate_connections(self.components, self.connections):
             warnings.warn(w, CouplingWarning, stacklevel=2)
         record = dict(record or {})

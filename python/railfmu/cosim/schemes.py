@@ -22,6 +22,7 @@ wheelsets take no derivative (the FMUs move them at their speed, exactly; see
 components.FIXED_RATE_INPUTS). Cost: one step of every component per iteration, plus a state
 saved per step and restored per repeated iteration; ``stats`` counts them.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -32,11 +33,17 @@ import numpy as np
 from ..core.errors import SimulationError
 from ..core.validation import positive, positive_int
 
+#: what a component needs for strong coupling, beyond the master's interface (and, once
+#: instantiated, ``interpolated``: the inputs that take a derivative, and
+#: ``set_input_derivatives(values)`` for them)
+STRONG_INTERFACE = ("get_state", "set_state", "free_state")
+
 
 @dataclass
 class StrongStats:
-    """What strong coupling cost: communication steps, component passes (iterations summed over
-    the steps), and the largest number of iterations one step took."""
+    """What strong coupling cost: steps taken (a communication step split at a break counts as
+    two), component passes (iterations summed over the steps), and the largest number of
+    iterations one step took."""
     steps: int = 0
     iterations: int = 0
     max_iterations: int = 0
@@ -70,11 +77,6 @@ class StrongCoupling:
         """Before the first step: `parts` are (component, input indices into Y, output slice of
         Y, indices of its interpolated inputs among its inputs) per component, in step order; Y
         the outputs at the start time."""
-        for c, *_ in parts:
-            for what in ("get_state", "set_state", "free_state", "set_input_derivatives"):
-                if not hasattr(c, what):
-                    raise SimulationError(f"strong coupling: component {c.name} has no {what} "
-                                          "(it cannot repeat a step)")
         self._parts = list(parts)
         self._prev: np.ndarray | None = None
         self._prev_h = 0.0
