@@ -288,6 +288,36 @@ def coupling(repeat: int, sizes=(1, 2, 4, 8, 16)) -> dict:
     return dict(available=True, runs=runs, fit_fixed_ms=1e3 * a, fit_per_vehicle_ms=1e3 * b)
 
 
+# ------------------------------------------------------------------- 7. coupling schemes ----
+def coupling_schemes(repeat: int) -> dict:
+    """Strong coupling against Gauss-Seidel at the steps where each meets 0.2 % of the monolithic
+    reference's peak deck acceleration (README, Coupling schemes): one vehicle at 300 km/h over
+    the default bridge, 0.8 s; the ratio of their times in this process."""
+    section("7. coupling schemes: one vehicle at 300 km/h, 0.8 s; Gauss-Seidel at H = 0.25 ms against strong "
+            "coupling at H = 2 ms (each the step at which it meets 0.2 % of the peak deck acceleration)")
+    try:
+        import warnings
+        from railfmu.cosim import cosimulate
+    except ImportError:
+        print("  railfmu.cosim is not available")
+        return dict(available=False)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        cosimulate(1, 300.0, 0.2, bridge=True)                        # extract and load the FMUs once
+        gs = best_of(lambda: cosimulate(1, 300.0, 0.8, bridge=True, H=2.5e-4), repeat)
+        strong_run = cosimulate(1, 300.0, 0.8, bridge=True, H=2e-3, method="strong")
+        strong = best_of(lambda: cosimulate(1, 300.0, 0.8, bridge=True, H=2e-3, method="strong"), repeat)
+        gs_same = best_of(lambda: cosimulate(1, 300.0, 0.8, bridge=True, H=2e-3), repeat)
+    st = strong_run.info["strong"]
+    out = dict(available=True, gauss_seidel_025ms_s=gs, strong_2ms_s=strong, gauss_seidel_2ms_s=gs_same,
+               strong_vs_gauss_seidel_at_the_bound=strong / gs, strong_vs_gauss_seidel_same_step=strong / gs_same,
+               strong_mean_iterations=st["iterations"] / st["steps"])
+    print(f"  Gauss-Seidel 0.25 ms {gs:.3f} s, strong 2 ms {strong:.3f} s ({out['strong_mean_iterations']:.2f} "
+          f"iterations per step): {out['strong_vs_gauss_seidel_at_the_bound']:.2f} x; at the same 2 ms step strong "
+          f"costs {out['strong_vs_gauss_seidel_same_step']:.1f} x Gauss-Seidel")
+    return out
+
+
 # ------------------------------------------------------------------------ 6. SSP in libcosim ----
 def libcosim_ssp(repeat: int, sizes=(1, 4)) -> dict:
     section(f"6. the bridge crossing as an SSP in libcosim (fixed-step Jacobi, H = 1 ms), {SPEED:g} km/h, "
@@ -388,6 +418,7 @@ def main(argv: list[str] | None = None) -> int:
     res["sweep"] = paper_sweep(duration)
     res["coupling"] = coupling(1 if a.quick else 2, (1, 2, 4) if a.quick else (1, 2, 4, 8, 16))
     res["libcosim_ssp"] = libcosim_ssp(1 if a.quick else 5)
+    res["coupling_schemes"] = coupling_schemes(1 if a.quick else 5)
     res["machine"]["load_average_end"] = list(os.getloadavg())
     res["bench_wall_s"] = time.perf_counter() - t0
     a.json.parent.mkdir(parents=True, exist_ok=True)
