@@ -369,8 +369,9 @@ def loops(n_vehicles: int, *, bridge: bool, track: str | None, honour: bool) -> 
 
 def test_vehicle_and_bridge_form_no_algebraic_loop_for_an_importer_that_reads_the_declarations():
     # without declarations every output of each FMU depends on every input: the 12 connected
-    # bridge inputs and 16 connected vehicle inputs form one loop of 28, as OMSimulator reported
-    assert loops(1, bridge=True, track=None, honour=False) == [28]
+    # bridge inputs and 20 connected vehicle inputs (y, z, vy, vz, az of four rails) form one loop
+    # of 32 (28 before rail.az was connected, as OMSimulator reported)
+    assert loops(1, bridge=True, track=None, honour=False) == [32]
     assert loops(1, bridge=True, track=None, honour=True) == []
     assert loops(2, bridge=True, track="low", honour=True) == []
     assert loops(2, bridge=False, track="low", honour=True) == []
