@@ -162,3 +162,23 @@ def test_strong_coupling_runs_a_bridge_with_an_irregular_track():
     assert np.allclose(s.time, g.time)
     pk = np.max(np.abs(g.bridge["midspan.az"]))
     assert np.max(np.abs(s.bridge["midspan.az"] - g.bridge["midspan.az"])) < 0.005 * pk
+
+
+def test_strong_coupling_with_a_csv_profile_gives_the_track_fmus_run(tmp_path):
+    """The profile component repeats a step too (its state saved and restored, its base inputs
+    interpolated): a Track realisation written to CSV gives, under strong coupling on the bridge,
+    the Track FMU's run to the spline's interpolation error."""
+    from test_track import sample
+    from railfmu.cosim import ProfileComponent, fmu_path
+    xs = np.arange(-60.0, 100.0, 0.1)
+    csv = tmp_path / "profile.csv"
+    np.savetxt(csv, np.column_stack([xs, sample(fmu_path("Track"), xs)]), delimiter=",",
+               header="s,alignment,level,crossLevel", comments="")
+    kw = dict(bridge=True, H=2e-3, method="strong", lead_in=LEAD_IN)
+    a = cosimulate(1, 250.0, 0.6, track=TrackSpec("low"), **kw)
+    b = cosimulate(1, 250.0, 0.6, track=ProfileComponent.from_csv(csv), **kw)
+    for arr_a, arr_b, name in ((a.bridge, b.bridge, "midspan.az"), (a.vehicles[0], b.vehicles[0], "q[20]"),
+                               (a.vehicles[0], b.vehicles[0], "wheelset[1].railFz")):
+        x, y = arr_a[name], arr_b[name]
+        assert np.max(np.abs(x - y)) < 2e-3 * np.max(np.abs(x)), (name, np.max(np.abs(x - y)) / np.max(np.abs(x)))
+    assert b.info["strong"]["max_iterations"] > 1
