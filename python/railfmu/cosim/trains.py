@@ -6,7 +6,9 @@ bridge with an irregular track, returned as a :class:`CosimResult` of numpy stru
 Coordinates: one track coordinate x (m) for everything; the bridge spans 0 <= x <= L, and the
 front wheelset starts ``lead_in`` metres before it. SI units throughout; km/h only in the
 arguments named ``*_kmh``. Gauss-Seidel steps the bridge, then the tracks, then the vehicles; the
-vehicle holds its rail inputs over a step, so either scheme is first-order accurate in H.
+vehicle holds its rail inputs over a step, so either scheme is first-order accurate in H. Strong
+coupling (method "strong", railfmu.cosim.schemes) iterates each step with interpolated inputs,
+split where a wheelset enters or leaves the span (span_events): second order.
 """
 from __future__ import annotations
 
