@@ -67,6 +67,27 @@ def test_coupling_error_falls_with_H_at_first_order(method):
     assert errors[-1, 0] < 0.01          # 1 ms: within 1 % of the peak deflection
 
 
+def test_bridge_runs_carry_the_wheelsets_mass_on_the_rail_acceleration():
+    """Every wheelset's rail.az is fed by the rail acceleration under it: the Bridge's load[k].az
+    directly, or through its Track's base.az -> rail.az; a partly connected rail is refused."""
+    for track in (None, TrackSpec("none")):
+        _, conns, _ = build_system(2, 70.0, bridge=True, track=track)
+        src = {c.dst: c.src for c in conns}
+        for k, vn in enumerate(("vehicle01", "vehicle02")):
+            for j in range(1, 5):
+                load = f"bridge.load[{4 * k + j}].az"
+                if track is None:
+                    assert src[f"{vn}.wheelset[{j}].rail.az"] == load
+                else:
+                    tn = f"track{k + 1:02d}"
+                    assert src[f"{vn}.wheelset[{j}].rail.az"] == f"{tn}.wheelset[{j}].rail.az"
+                    assert src[f"{tn}.wheelset[{j}].base.az"] == load
+    comps, conns, _ = build_system(1, 70.0, bridge=True)
+    conns = [c for c in conns if c.dst != "vehicle01.wheelset[2].rail.az"]
+    with pytest.raises(CouplingError, match=r"vehicle01.wheelset\[2\].rail.az is not connected"):
+        Master(comps, conns)
+
+
 def _crawl():
     return cosimulate(1, 2.0 * 3.6, None, bridge={"nModes": 10}, lead_in=1.0,
                       vehicle_start_values={"qd_start[23]": 0.0}, record_every=10)
@@ -213,12 +234,18 @@ def test_cli_bridge_and_track(tmp_path):
     assert s["max_deflection_m"] > 0 and s["deck_limit_ms2"] == 3.5 and abs(s["nadal_limit"] - 1.20) < 0.005
     for f in ("bridge_response.png", "wheel_loads.png", "bridge.csv", "vehicle02.csv"):
         assert (tmp_path / "b" / f).stat().st_size > 0
-    assert main(["bridge", "--vehicles", "2", "--speeds", "200:300:50", "--out", str(tmp_path / "r")]) == 0
+    assert main(["bridge", "--vehicles", "2", "--speeds", "200:300:50", "--refine", "20", "--deck", "direct",
+                 "--out", str(tmp_path / "r")]) == 0
     res = json.loads((tmp_path / "r" / "resonance.json").read_text())
-    assert res["speeds_kmh"] == [200.0, 250.0, 300.0] and len(res["peak_acceleration_ms2"]) == 3
+    grid = [s for s, refined in zip(res["speeds_kmh"], res["refined"]) if not refined]
+    assert grid == [200.0, 250.0, 300.0] and len(res["peak_acceleration_ms2"]) == len(res["speeds_kmh"]) > 3
+    assert res["deck_limit_ms2"] == 5.0 and "unconfirmed" in res["deck_limit_source"]
+    best = max(zip(res["peak_acceleration_ms2"], res["speeds_kmh"]))
+    assert (res["largest"]["acceleration_ms2"], res["largest"]["speed_kmh"]) == best
     assert (tmp_path / "r" / "resonance.png").stat().st_size > 0
     assert main(["track", "--speed", "200", "--duration", "3", "--settle", "1", "--out", str(tmp_path / "t")]) == 0
     t = json.loads((tmp_path / "t" / "summary.json").read_text())
     assert t["vehicles"][0]["Wz_lateral"] > 0
     assert main(["bridge", "--vehicles", "17", "--out", str(tmp_path / "x")]) == 2     # clear error, no traceback
     assert main(["bridge", "--speeds", "300:200:10", "--out", str(tmp_path / "x")]) == 2
+    assert main(["bridge", "--speeds", "200:300:50", "--refine", "0", "--out", str(tmp_path / "x")]) == 2

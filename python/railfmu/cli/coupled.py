@@ -7,13 +7,11 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 
-import numpy as np
 
-from ..analyses.assessment import DECK_LIMIT_BALLASTED, resonance_speeds, track_summary
-from ..analyses.bridge import acceleration_cutoff, bridge_summary, deck_frequencies, resonance_curve
-from ..core.results import write_csv
+from ..analyses.assessment import DECK_LIMIT_SOURCE, DECK_LIMITS, track_summary
+from ..analyses.bridge import CURVE_DTYPE, acceleration_cutoff, bridge_summary, deck_frequencies, refined_resonance_curve
+from ..core.results import CSV_FORMAT, write_csv
 from ..core.units import KMH
 from ..cosim.components import ProfileComponent
 from ..cosim.ssp import write_ssp
@@ -59,6 +57,8 @@ def cmd_bridge(args: argparse.Namespace) -> int:
     speeds = speed_range(args)
     if speeds is not None and args.speed is not None:
         raise UsageError("--speed and a speed range (--speeds or --from/--to): give one")
+    if speeds is None and args.refine != 1.0:
+        raise UsageError("--refine without a speed range: there is no resonance curve to refine")
     speed = 250.0 if args.speed is None else args.speed
     bp = _bridge_params(args)
     freqs = deck_frequencies(bp)
@@ -71,36 +71,52 @@ def cmd_bridge(args: argparse.Namespace) -> int:
                     track=args.profile or (f"{args.track} disturbance, seed {one_seed(args) or 1}"
                                            if args.track in ("low", "high") else "none"))
     shown = "; ".join(x for x in (set_text(vsv), set_text({k: v for k, v in bp.items() if k != "L"})) if x)
+    limit = DECK_LIMITS[args.deck]
     with output_dir(args.out) as out:
         if speeds is not None:
+            log = out / "resonance.csv"            # a line per crossing as it is done (grid, then refinement)
+            log.write_text(",".join(n for n, _ in CURVE_DTYPE) + "\n")
+
             def show(row) -> None:
-                print(f"{row[0]:6.0f} km/h  peak acceleration {row[1]:6.3f} m/s²  peak deflection "
+                with open(log, "a") as f:
+                    f.write(",".join([CSV_FORMAT] * len(row)) % tuple(float(x) for x in row) + "\n")
+                print(f"{row[0]:6.1f} km/h  peak acceleration {row[1]:6.3f} m/s²  peak deflection "
                       f"{row[2] * 1e3:6.3f} mm", flush=True)
-            csv = out / "resonance.csv"            # a line per speed as it is done
-            arr = resonance_curve(args.vehicles, speeds, args.duration, bridge=bp, track_at=track_at,
-                                  flange_angle=args.flange_angle, flange_mu=args.flange_mu, on_speed=show, csv=csv,
-                                  **common)
-            rs = resonance_speeds(freqs[0], VEHICLE_SPACING, speeds[0] / KMH, speeds[-1] / KMH)
-            fig = plot_resonance(arr["speed_kmh"], arr["peak_acceleration"], rs, out / "resonance.png",
-                                 f"{args.vehicles} vehicles on a {args.span:g} m span, n0 = {freqs[0]:.2f} Hz"
-                                 + (f"\n{shown}" if shown else ""))
-            k = int(np.argmax(arr["peak_acceleration"]))
-            summary = dict(n0_hz=float(freqs[0]), speeds_kmh=arr["speed_kmh"].tolist(),
-                           peak_acceleration_ms2=arr["peak_acceleration"].tolist(),
-                           largest=dict(speed_kmh=float(arr["speed_kmh"][k]),
-                                        acceleration_ms2=float(arr["peak_acceleration"][k])),
-                           resonance_speeds_kmh={str(i): v * KMH for i, v in rs}, deck_limit_ms2=DECK_LIMIT_BALLASTED,
-                           **settings)
+            curve = refined_resonance_curve(args.vehicles, speeds, args.duration, refine_kmh=args.refine, bridge=bp,
+                                            track_at=track_at, flange_angle=args.flange_angle,
+                                            flange_mu=args.flange_mu, on_speed=show, **common)
+            arr = curve.points
+            csv = write_csv(arr, log)              # then the whole curve, sorted by speed, with its refined flag
+            fig = plot_resonance(arr["speed_kmh"], arr["peak_acceleration"],
+                                 [(i, v / KMH) for i, v in curve.resonance_speeds_kmh], out / "resonance.png",
+                                 f"{args.vehicles} vehicles on a {args.span:g} m span, n0 = {freqs[0]:.2f} Hz, "
+                                 f"s = {VEHICLE_SPACING:g} m" + (f"\n{shown}" if shown else ""),
+                                 refined=curve.peaks,
+                                 deck_limit=(limit, f"{args.deck} deck limit {limit:g} m/s² (EN 1990 A2.4.4.2.1, unconfirmed)"))
+            big = curve.largest
+            summary = dict(n0_hz=float(freqs[0]), spacing_m=curve.spacing_m, speeds_kmh=arr["speed_kmh"].tolist(),
+                           peak_acceleration_ms2=arr["peak_acceleration"].tolist(), refined=arr["refined"].tolist(),
+                           refine_kmh=args.refine,
+                           peaks=[dict(speed_kmh=p.speed_kmh, acceleration_ms2=p.peak_acceleration,
+                                       bracket_kmh=list(p.bracket_kmh), at_edge=p.at_edge) for p in curve.peaks],
+                           largest=dict(speed_kmh=big.speed_kmh, acceleration_ms2=big.peak_acceleration),
+                           resonance_speeds_kmh={str(i): v for i, v in curve.resonance_speeds_kmh},
+                           deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE, **settings)
             (out / "resonance.json").write_text(json.dumps(summary, indent=2))
-            print(f"n0 = {freqs[0]:.3f} Hz; resonance speeds n0*{VEHICLE_SPACING:g} m/i: "
-                  + ", ".join(f"{v * KMH:.0f} km/h (i={i})" for i, v in rs))
-            print(f"largest peak acceleration {summary['largest']['acceleration_ms2']:.3f} m/s² at "
-                  f"{summary['largest']['speed_kmh']:g} km/h (limit {DECK_LIMIT_BALLASTED} m/s²)")
+            print(f"n0 = {freqs[0]:.3f} Hz; resonance speeds n0*s/i (s = {VEHICLE_SPACING:g} m): "
+                  + ", ".join(f"{v:.0f} km/h (i={i})" for i, v in curve.resonance_speeds_kmh))
+            for p in curve.peaks:
+                edge = " (at the end of the speeds: the maximum may lie beyond)" if p.at_edge else ""
+                print(f"peak {p.peak_acceleration:.3f} m/s² at {p.speed_kmh:.1f} km/h "
+                      f"(within {p.bracket_kmh[0]:.1f}-{p.bracket_kmh[1]:.1f}){edge}")
+            print(f"largest peak acceleration {big.peak_acceleration:.3f} m/s² at {big.speed_kmh:.1f} km/h "
+                  f"({args.deck} deck limit {limit:g} m/s², unconfirmed)")
             print(f"wrote {csv}, {fig}, {out / 'resonance.json'}")
             return 0
         r = cosimulate(args.vehicles, speed, args.duration, bridge=bp, track=track_at(speed / KMH), **common,
                        progress=progress_on(args))
         sm = bridge_summary(r, f_cut, args.flange_angle, args.flange_mu)
+        sm.update(deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE)
         sm.update(n0_hz=float(freqs[0]), vehicles=args.vehicles, span_m=args.span,
                   acceleration_low_pass_hz=f_cut, duration_s=r.info["duration"], **settings)
         write_csv(r.bridge, out / "bridge.csv")
@@ -115,8 +131,8 @@ def cmd_bridge(args: argparse.Namespace) -> int:
           f"{r.info['duration']:.2f} s simulated, H = {args.H * 1e3:g} ms ({args.method})"
           + (f"; {shown}" if shown else ""))
     print(f"midspan  max deflection {sm['max_deflection_m'] * 1e3:.3f} mm, max |acceleration| "
-          f"{sm['max_deck_acceleration_ms2']:.3f} m/s² (ballasted-deck limit {DECK_LIMIT_BALLASTED} m/s²: "
-          f"{'exceeded' if sm['max_deck_acceleration_ms2'] > DECK_LIMIT_BALLASTED else 'met'})")
+          f"{sm['max_deck_acceleration_ms2']:.3f} m/s² ({args.deck} deck limit {limit:g} m/s², unconfirmed: "
+          f"{'exceeded' if sm['max_deck_acceleration_ms2'] > limit else 'met'})")
     print(f"wheels   Q from {sm['min_wheel_load_N'] / 1e3:.1f} to {sm['max_wheel_load_N'] / 1e3:.1f} kN; max Y/Q "
           f"{sm['max_YQ']:.3f} (Nadal limit {sm['nadal_limit']:.2f}), max 2 m mean {sm['max_YQ_2m_mean']:.3f} (0.8)")
     print(f"wrote {out / 'bridge.csv'}, vehicle*.csv, {f1}, {f2}, {out / 'summary.json'}")
@@ -212,8 +228,8 @@ def _common(p: argparse.ArgumentParser, vehicles: int, runs: bool = True) -> Non
                    help="distance of the first wheelset before the bridge / track origin at t = 0 [m]")
     p.add_argument("--H", type=float, default=1e-3, help="communication step [s]")
     if runs:
-        p.add_argument("--method", choices=("gauss-seidel", "jacobi"), default="gauss-seidel",
-                       help="co-simulation master")
+        p.add_argument("--method", choices=("gauss-seidel", "jacobi", "strong"), default="gauss-seidel",
+                       help="coupling scheme: strong iterates each step (second order; README, Coupling schemes)")
     else:
         p.add_argument("--method", default=None, help=argparse.SUPPRESS)
     p.add_argument("--set", action="append", metavar="NAME=VALUE",
@@ -242,6 +258,10 @@ def add_cosim_commands(sub) -> None:
     b.add_argument("--profile", help="measured track profile CSV (columns s, alignment, level[, crossLevel]; m, rad)")
     b.add_argument("--flange-angle", type=float, default=70.0, help="flange angle for the Nadal limit [deg]")
     b.add_argument("--flange-mu", type=float, default=0.36, help="flange friction coefficient for the Nadal limit")
+    b.add_argument("--refine", type=float, default=1.0,
+                   help="with a speed range: refine each local maximum to this speed step [km/h]")
+    b.add_argument("--deck", choices=tuple(DECK_LIMITS), default="ballasted",
+                   help="track on the deck, for the deck-acceleration limit")
     b.add_argument("--out", default="bridge_run", help="output folder")
     _common(b, 8)
     b.set_defaults(func=cmd_bridge)

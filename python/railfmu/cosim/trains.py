@@ -6,10 +6,13 @@ bridge with an irregular track, returned as a :class:`CosimResult` of numpy stru
 Coordinates: one track coordinate x (m) for everything; the bridge spans 0 <= x <= L, and the
 front wheelset starts ``lead_in`` metres before it. SI units throughout; km/h only in the
 arguments named ``*_kmh``. Gauss-Seidel steps the bridge, then the tracks, then the vehicles; the
-vehicle holds its rail inputs over a step, so either scheme is first-order accurate in H.
+vehicle holds its rail inputs over a step, so either scheme is first-order accurate in H. Strong
+coupling (method "strong", railfmu.cosim.schemes) iterates each step with interpolated inputs,
+split where a wheelset enters or leaves the span (span_events): second order.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 import warnings
 from dataclasses import dataclass, field
@@ -23,6 +26,7 @@ from ..core.units import KMH
 from ..core.validation import finite, non_negative, positive, positive_int, speed_kmh_value
 from .components import RAIL, FMUComponent, ProfileComponent
 from .master import Connection, CouplingError, CouplingWarning, Master
+from .schemes import StrongCoupling
 
 #: loads the Bridge FMU takes (16 vehicles of 4 wheelsets)
 MAX_LOADS = 64
@@ -201,6 +205,24 @@ def bridge_passage(info: Mapping, duration: float) -> list[tuple[float, float]]:
     return out
 
 
+#: what a Jacobi run on a bridge misleads about (measured in the README, "Coupling schemes")
+JACOBI_SPAN_WARNING = ("jacobi on a bridge: where a wheelset enters or leaves the span the rail's slope jumps, and "
+                       "the wheel-rail forces (railFz, P_1, P_2) step with it (by up to a few kN); Jacobi passes "
+                       "that step on one communication step late, so the forces' largest error there does not fall "
+                       "with H. The deck's response converges; for the wheel-rail forces use method 'gauss-seidel' "
+                       "or 'strong'")
+
+
+def span_events(info: Mapping) -> list[float]:
+    """The instants (s, from 0) at which a wheelset enters (x = 0) or leaves (x = L) the span:
+    the rail's slope under it jumps there, and the wheel-rail forces step."""
+    v, L = info["speed"], float(info["bridge"]["L"])
+    if v == 0:
+        return []
+    xs = [x0 + o for x0 in info["x_0"] for o in info["wheelset_offsets"]]
+    return sorted({t for x in xs for t in ((0.0 - x) / v, (L - x) / v) if t > 0})
+
+
 def default_duration(info: Mapping, tail: float = 1.0) -> float:
     """Time (s) until the last wheelset has left the bridge, plus `tail` s of free vibration."""
     passage = bridge_passage(info, math.inf)
@@ -232,9 +254,10 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
                vehicle_start_values: Mapping[str, float] | None = None, record_every: int = 1,
                vehicle_record: Sequence[str] | None = None, bridge_record: Sequence[str] | None = None,
                track_record: Sequence[str] | None = None, fmu_dir: Path | str | None = None,
-               progress: bool = False) -> CosimResult:
+               progress: bool = False, strong: StrongCoupling | None = None) -> CosimResult:
     """Run a train of `n_vehicles` RailVehicle FMUs at `speed_kmh` (km/h) on a bridge and/or an
-    irregular track (see build_system) with communication step H (s), Gauss-Seidel or Jacobi.
+    irregular track (see build_system) with communication step H (s), Gauss-Seidel, Jacobi or
+    strong coupling (method "strong", options `strong`; its cost in info["strong"]).
 
     duration: simulated time, s (default with a bridge: until the last wheelset has left it, plus
     1 s; required otherwise). record_every: keep every n-th step. *_record: outputs to keep
@@ -255,6 +278,8 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
     positive("duration", duration, "s")
     if has_bridge:
         check_bridge_reached(info, duration)
+        if method == "jacobi":
+            warnings.warn(JACOBI_SPAN_WARNING, CouplingWarning, stacklevel=2)
     record: dict[str, list[str]] = {}
     n_tracks = 0
     for c in components:
@@ -266,7 +291,12 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
         else:
             record[c.name] = list(track_record or TRACK_RECORD)
             n_tracks += 1
-    master = Master(components, connections, H=H, method=method, record=record)
+    if method == "strong" and has_bridge:
+        # split the steps at the span's entries and exits (unless the caller gave breaks)
+        strong = strong or StrongCoupling()
+        if not len(strong.breaks):
+            strong = dataclasses.replace(strong, breaks=tuple(span_events(info)))
+    master = Master(components, connections, H=H, method=method, record=record, strong=strong)
     bar = None
     if progress:
         from tqdm import tqdm        # optional display, imported only when a bar is shown
@@ -282,6 +312,8 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
         if bar is not None:
             bar.close()
     info.update(H=H, method=method, duration=duration, record_every=record_every)
+    if master.strong is not None:
+        info["strong"] = master.strong.stats.__dict__.copy()
     if has_bridge:
         info["passage"] = bridge_passage(info, duration)
     return CosimResult(vehicles=[res[vehicle_name(k)] for k in range(n_vehicles)],
