@@ -762,6 +762,45 @@
     <!-- 235 --><ScalarVariable name="wheelset[4].rail.az" valueReference="234" causality="input" variability="continuous" description="rail vertical acceleration (down positive) under wheelset 4, along the moving wheelset (d2z/dt2 = w_tt + 2 v w_xt + v2 w_xx for a deck w(x, t)): the wheelset rides on the rail, so its mass M_w is accelerated with it">
       <Real declaredType="Acceleration" start="0.0"/>
     </ScalarVariable>
+    <!-- 236 --><ScalarVariable name="k_r" valueReference="320" causality="parameter" variability="fixed" description="lateral stiffness of the rail and its fastenings under each wheel, a Kelvin element (k_r, c_r) in series with the flange spring k0 of eq. 7 (docs/model.md, lateral rail compliance); 0: rigid rail (k_r infinite), the paper's model">
+      <Real declaredType="TranslationalSpringConstant" start="0.0" min="0"/>
+    </ScalarVariable>
+    <!-- 237 --><ScalarVariable name="c_r" valueReference="321" causality="parameter" variability="fixed" description="lateral damping of the rail and its fastenings under each wheel, in parallel with k_r (used only when k_r &gt; 0)">
+      <Real declaredType="TranslationalDampingConstant" start="0.0" min="0"/>
+    </ScalarVariable>
+    <!-- 238 --><ScalarVariable name="tau_max" valueReference="322" causality="parameter" variability="tunable" description="flange shear stress P_h / (c_0 h_0) beyond which the linear elastic flange of eq. 7 is outside what the paper intended: logged as a warning (about the shear yield stress of wheel steel, 520 MPa / sqrt 3); 0: no check">
+      <Real declaredType="ShearModulus" start="300000000.0" min="0"/>
+    </ScalarVariable>
+    <!-- 239 --><ScalarVariable name="wheelset[1].rail.uy_1" valueReference="323" causality="output" variability="continuous" description="lateral deflection of the rail at wheel 1 (+y side) of wheelset 1, outward positive (away from the track centre), from the series element k_r, c_r; 0 on a rigid rail (k_r = 0)">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 240 --><ScalarVariable name="wheelset[1].rail.uy_2" valueReference="324" causality="output" variability="continuous" description="lateral deflection of the rail at wheel 2 (-y side) of wheelset 1, outward positive (away from the track centre), from the series element k_r, c_r; 0 on a rigid rail (k_r = 0)">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 241 --><ScalarVariable name="wheelset[2].rail.uy_1" valueReference="325" causality="output" variability="continuous" description="lateral deflection of the rail at wheel 1 (+y side) of wheelset 2, outward positive (away from the track centre), from the series element k_r, c_r; 0 on a rigid rail (k_r = 0)">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 242 --><ScalarVariable name="wheelset[2].rail.uy_2" valueReference="326" causality="output" variability="continuous" description="lateral deflection of the rail at wheel 2 (-y side) of wheelset 2, outward positive (away from the track centre), from the series element k_r, c_r; 0 on a rigid rail (k_r = 0)">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 243 --><ScalarVariable name="wheelset[3].rail.uy_1" valueReference="327" causality="output" variability="continuous" description="lateral deflection of the rail at wheel 1 (+y side) of wheelset 3, outward positive (away from the track centre), from the series element k_r, c_r; 0 on a rigid rail (k_r = 0)">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 244 --><ScalarVariable name="wheelset[3].rail.uy_2" valueReference="328" causality="output" variability="continuous" description="lateral deflection of the rail at wheel 2 (-y side) of wheelset 3, outward positive (away from the track centre), from the series element k_r, c_r; 0 on a rigid rail (k_r = 0)">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 245 --><ScalarVariable name="wheelset[4].rail.uy_1" valueReference="329" causality="output" variability="continuous" description="lateral deflection of the rail at wheel 1 (+y side) of wheelset 4, outward positive (away from the track centre), from the series element k_r, c_r; 0 on a rigid rail (k_r = 0)">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 246 --><ScalarVariable name="wheelset[4].rail.uy_2" valueReference="330" causality="output" variability="continuous" description="lateral deflection of the rail at wheel 2 (-y side) of wheelset 4, outward positive (away from the track centre), from the series element k_r, c_r; 0 on a rigid rail (k_r = 0)">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 247 --><ScalarVariable name="minWheelLoad" valueReference="331" causality="output" variability="discrete" description="smallest vertical wheel load P_1, P_2 of any wheel at any internal step since the start (below 0: a wheel lifted, outside the paper's model)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 248 --><ScalarVariable name="maxFlangeForce" valueReference="332" causality="output" variability="discrete" description="largest flange force P_h1, P_h2 of any wheel at any internal step since the start">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <!-- dependencies: the inputs whose values at a communication point each output follows at once,
@@ -895,6 +934,16 @@
       <Unknown index="229" dependencies="106 108 235"/>
       <Unknown index="230" dependencies=""/>
       <Unknown index="231" dependencies=""/>
+      <Unknown index="239" dependencies="93"/>
+      <Unknown index="240" dependencies="93"/>
+      <Unknown index="241" dependencies="97"/>
+      <Unknown index="242" dependencies="97"/>
+      <Unknown index="243" dependencies="101"/>
+      <Unknown index="244" dependencies="101"/>
+      <Unknown index="245" dependencies="105"/>
+      <Unknown index="246" dependencies="105"/>
+      <Unknown index="247" dependencies=""/>
+      <Unknown index="248" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="109"/>
@@ -1020,6 +1069,16 @@
       <Unknown index="229"/>
       <Unknown index="230"/>
       <Unknown index="231"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -49,7 +49,7 @@ typedef struct {
 static int force(void *ctx, const double *q, const double *qd, double *F)
 {
     const bench_ctx *c = (const bench_ctx *)ctx;
-    rv_wheel_rail(&c->m, &c->p, q, qd, c->rail, F, NULL);
+    rv_wheel_rail(&c->m, &c->p, q, qd, c->rail, NULL, 0.0, F, NULL);
     return 0;
 }
 

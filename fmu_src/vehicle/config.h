@@ -27,6 +27,12 @@ typedef struct {
     double eps;                /* force tolerance, N */
     int max_iterations;
     int in_contact[RV_NW];     /* flange contact flags, for logEvents */
+    /* lateral rail compliance and the safety warnings (docs/model.md, lateral rail compliance) */
+    rv_rail_lat lat[RV_NW];    /* committed rail deflection and damper force (k_r > 0) */
+    double lat_h;              /* time from the committed rail state to the force's trial state, s */
+    int lifted[RV_NW][2];      /* wheel load below 0, for logStatusWarning */
+    int overstressed[RV_NW][2]; /* flange shear stress above tau_max, for logStatusWarning */
+    double min_P, max_Ph;      /* smallest wheel load, largest flange force since the start, N */
 } ModelData;
 
 #endif

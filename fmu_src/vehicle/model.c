@@ -17,8 +17,55 @@ static void read_params(const double *val, rv_params *p)
 static int force(void *ctx, const double *q, const double *qd, double *F)
 {
     const ModelData *d = (const ModelData *)ctx;
-    rv_wheel_rail(&d->m, &d->p, q, qd, d->rail, F, NULL);
+    rv_wheel_rail(&d->m, &d->p, q, qd, d->rail, d->lat, d->lat_h, F, NULL);
     return 0;
+}
+
+/* ---- lateral rail compliance and the safety warnings (docs/model.md, lateral rail compliance) */
+
+/* After a committed step of h ending at time t: the rail state (k_r > 0), the extremes of the
+ * wheel loads and flange forces, and a logStatusWarning when a wheel lifts (Q < 0, which the
+ * paper's model excludes) or a flange's shear stress P_h / (c_0 h_0) passes tau_max (beyond the
+ * linear elastic flange of eq. 7); logEvents when either ends. Tracked whether or not logged:
+ * the state must not depend on logging. */
+static void rail_and_safety(fmu_instance *in, double h, double t)
+{
+    ModelData *d = &in->s.d;
+    double P[RV_NW][2], Ph[RV_NW][2];
+    if (d->p.k_r > 0.0 && h > 0.0) rv_rail_lat_step(&d->m, &d->p, d->s.q, d->rail, h, d->lat);
+    rv_wheel_safety(&d->m, &d->p, d->s.q, d->s.qd, d->rail, d->lat, P, Ph);
+    const double tau_max = in->s.val[VR_tau_max];
+    for (int j = 0; j < RV_NW; j++)
+        for (int i = 0; i < 2; i++) {
+            if (P[j][i] < d->min_P) d->min_P = P[j][i];
+            if (Ph[j][i] > d->max_Ph) d->max_Ph = Ph[j][i];
+            const int lifted = P[j][i] < 0.0;
+            const double tau = Ph[j][i] / d->m.A_f;
+            const int over = tau_max > 0.0 && tau > tau_max;
+            if (lifted != d->lifted[j][i]) {
+                if (lifted)
+                    fmu_log(in, fmi2Warning, FMU_LOG_WARNING,
+                            "t = %.6f s: wheel %d of wheelset %d lifts: vertical wheel load Q = %.0f N < 0 (the paper's "
+                            "model assumes a wheel never leaves the rail; results are outside it while Q < 0)",
+                            t, i + 1, j + 1, P[j][i]);
+                else
+                    fmu_log(in, fmi2OK, FMU_LOG_EVENTS, "t = %.6f s: wheel %d of wheelset %d is loaded again", t, i + 1,
+                            j + 1);
+            }
+            if (over != d->overstressed[j][i]) {
+                if (over)
+                    fmu_log(in, fmi2Warning, FMU_LOG_WARNING,
+                            "t = %.6f s: flange force P_h%d = %.0f N of wheelset %d: shear stress P_h/(c_0 h_0) = %.0f MPa "
+                            "> tau_max = %.0f MPa, beyond the linear elastic flange of eq. 7 (a lateral rail "
+                            "stiffness k_r in series softens the impact)", t, i + 1, Ph[j][i], j + 1, tau * 1e-6,
+                            tau_max * 1e-6);
+                else
+                    fmu_log(in, fmi2OK, FMU_LOG_EVENTS, "t = %.6f s: flange shear stress of wheel %d of wheelset %d "
+                            "below tau_max again", t, i + 1, j + 1);
+            }
+            d->lifted[j][i] = lifted;
+            d->overstressed[j][i] = over;
+        }
 }
 
 /* the rail inputs of wheelset j (1-based) in val[] (values or derivatives) */
@@ -78,7 +125,7 @@ static void update_outputs(fmu_instance *in)
         val[VR_qd(i + 1)] = d->s.qd[i];
         val[VR_qdd(i + 1)] = d->s.qdd[i];
     }
-    rv_wheel_rail(&d->m, &d->p, d->s.q, d->s.qd, d->rail, F, ct);
+    rv_wheel_rail(&d->m, &d->p, d->s.q, d->s.qd, d->rail, d->lat, 0.0, F, ct);
     /* wheelset positions along the track: offsets +a+c, +a-c, -a+c, -a-c (docs/model.md) */
     const double offset[RV_NW] = {d->p.a + d->p.c, d->p.a - d->p.c, -d->p.a + d->p.c, -d->p.a - d->p.c};
     for (int j = 0; j < RV_NW; j++) {
@@ -96,7 +143,11 @@ static void update_outputs(fmu_instance *in)
         val[VR_wheelset_F_y2(w)] = ct[j].F_y2;
         val[VR_wheelset_railFy(w)] = -ct[j].F_u; /* reaction to the lateral load of eq. (18) */
         val[VR_wheelset_railFz(w)] = ct[j].P_1 + ct[j].P_2;
+        val[VR_wheelset_rail_uy_1(w)] = ct[j].uy_1;
+        val[VR_wheelset_rail_uy_2(w)] = ct[j].uy_2;
     }
+    val[VR_minWheelLoad] = d->min_P;
+    val[VR_maxFlangeForce] = d->max_Ph;
     val[VR_iterations] = d->s.iterations;
     val[VR_meanIterations] = d->s.steps > 0 ? d->s.iterations_total / d->s.steps : 0.0;
     val[VR_time] = in->s.time;
@@ -125,11 +176,15 @@ fmi2Status model_initialize(fmu_instance *in)
         q0[i] = in->s.val[VR_q_start(i + 1)];
         qd0[i] = in->s.val[VR_qd_start(i + 1)];
     }
+    rv_rail_lat_start(&d->m, &d->p, q0, d->rail, d->lat);
+    d->min_P = INFINITY;
+    d->max_Ph = 0.0;
     if (nm_start(&d->s, q0, qd0, rail_load(d), force, d) != 0) {
         fmu_log(in, fmi2Error, FMU_LOG_ERROR, "initial accelerations are not finite");
         return fmi2Error;
     }
     for (int j = 0; j < RV_NW; j++) d->in_contact[j] = fabs(q0[2 * j] - d->rail[j].y) > d->p.d;
+    rail_and_safety(in, 0.0, 0.0);
     update_outputs(in);
     return fmi2OK;
 }
@@ -192,7 +247,9 @@ fmi2Status model_do_step(fmu_instance *in, double H)
     const int events = fmu_log_enabled(in, FMU_LOG_EVENTS);
     for (long k = 0; k < n; k++) {
         if (der) read_inputs_at(d, in->s.val, der, k + 1 == n ? H : (double)(k + 1) * hs);
+        d->lat_h = hs;
         const int rc = nm_step(&d->s, rail_load(d), force, d, d->eps, d->max_iterations);
+        d->lat_h = 0.0;
         if (rc < 0) {
             in->s.time = t0 + (double)k * hs;
             in->s.last_successful_time = in->s.time;
@@ -205,6 +262,7 @@ fmi2Status model_do_step(fmu_instance *in, double H)
             return fmi2Discard;
         }
         d->distance += d->p.v * hs;
+        rail_and_safety(in, hs, t0 + (double)(k + 1) * hs);
         /* flags tracked whether or not events are logged: the state must not depend on logging */
         for (int j = 0; j < RV_NW; j++) {
             const int c = fabs(d->s.q[2 * j] - d->rail[j].y) > d->p.d;
@@ -245,7 +303,7 @@ int model_output_derivatives(fmu_instance *in, const fmi2ValueReference vr[], si
     rv_rail rate[RV_NW];
     rv_contact ct[RV_NW];
     for (int j = 0; j < RV_NW; j++) rate[j] = rail_inputs(in->s.input_der, j + 1);
-    rv_contact_rates(&d->m, &d->p, d->s.q, d->s.qd, d->s.qdd, d->rail, rate, ct);
+    rv_contact_rates(&d->m, &d->p, d->s.q, d->s.qd, d->s.qdd, d->rail, rate, d->lat, ct);
     for (int j = 0; j < RV_NW; j++) {
         const int w = j + 1;
         const int vr_of[] = {VR_wheelset_y(w), VR_wheelset_yaw(w), VR_wheelset_x(w), VR_wheelset_P_1(w),
@@ -277,6 +335,9 @@ int model_state_valid(const ModelData *d)
         for (int k = 0; k < d->m.Ap_vert[row].n; k++)
             if (d->m.Ap_vert[row].col[k] < 0 || d->m.Ap_vert[row].col[k] >= RV_NDOF) return 0;
     }
+    for (int j = 0; j < RV_NW; j++)
+        for (int i = 0; i < 2; i++)
+            if (!isfinite(d->lat[j].w[i]) || !isfinite(d->lat[j].f[i])) return 0;
     /* loop bounds too: a forged state must not make a step run for hours */
     return d->max_iterations >= 1 && d->max_iterations <= 1000000 && d->eps > 0.0 && isfinite(d->eps) &&
            s->h > 0.0 && s->h <= FMU_VARS[VR_h].max;

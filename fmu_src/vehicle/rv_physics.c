@@ -111,6 +111,7 @@ void rv_model_init(rv_model *m, const rv_params *p)
     m->G_s = 0.5 * (0.25 * p->M_b + 0.5 * p->M_f + p->M_w) * p->g;       /* eq. (15) */
     const double c0 = sqrt((2.0 * p->r + p->a_0) * p->a_0);               /* eq. (8) */
     m->k0 = p->eta * p->G * c0 * p->h_0 / p->a_0;                         /* eq. (7) */
+    m->A_f = c0 * p->h_0;
 
     for (int j = 0; j < RV_NW; j++) { /* A_p rows 2j-1 + 2j: the truck coordinates they read */
         const int t0 = truck_base(j < 2 ? 1 : 2);
@@ -170,14 +171,79 @@ static double sparse_dot(const rv_sparse_row *s, const double *x)
     return acc;
 }
 
+double rv_flange_series(double k0, double k_r, double c_r, double h, double w_n, double f_n, double delta,
+                        double *w, double *f)
+{
+    double wn, P;
+    if (c_r == 0.0) { /* static series springs: k0 (delta - w) = k_r w */
+        wn = delta > 0.0 ? k0 * delta / (k0 + k_r) : 0.0;
+        P = delta > 0.0 ? k0 * (delta - wn) : 0.0;
+        if (f) *f = 0.0;
+    } else if (h == 0.0) { /* at the committed instant the damper holds the rail where it is */
+        wn = w_n;
+        P = delta > wn ? k0 * (delta - wn) : 0.0;
+        if (f) *f = f_n;
+    } else {
+        /* trapezoidal rule: alpha (w - w_n) = f_n + P - k_r w, alpha = 2 c_r / h */
+        const double alpha = 2.0 * c_r / h;
+        const double wc = (alpha * w_n + f_n + k0 * delta) / (alpha + k0 + k_r); /* flange touching */
+        if (wc < delta) {
+            wn = wc;
+            P = k0 * (delta - wc);
+        } else { /* free: the rail relaxes on its own */
+            wn = (alpha * w_n + f_n) / (alpha + k_r);
+            P = 0.0;
+        }
+        if (f) *f = alpha * (wn - w_n) - f_n;
+    }
+    if (w) *w = wn;
+    return P;
+}
+
+/* Flange forces P_h1, P_h2 >= 0 of eq. (9) at the relative position u, rigid or compliant rail;
+ * the outward rail deflections go to w[2]. */
+static void flange_forces(const rv_model *m, const rv_params *p, const rv_rail_lat *lat, double h, double u,
+                          double Ph[2], double w[2])
+{
+    const double d = p->d, k0 = m->k0;
+    if (p->k_r == 0.0) { /* eq. (9) as the paper has it */
+        Ph[0] = u > d ? k0 * (u - d) : 0.0;
+        Ph[1] = u < -d ? -k0 * (u + d) : 0.0;
+        w[0] = w[1] = 0.0;
+        return;
+    }
+    const double delta[2] = {u - d, -u - d}; /* penetration of wheel 1 (+y) and wheel 2 (-y) */
+    for (int i = 0; i < 2; i++)
+        Ph[i] = rv_flange_series(k0, p->k_r, p->c_r, h, lat ? lat->w[i] : 0.0, lat ? lat->f[i] : 0.0, delta[i],
+                                 &w[i], NULL);
+}
+
+/* Wheel loads P_1, P_2 of wheelset j, eq. (16) with its lever rule, less half the inertia of the
+ * wheelset riding on the rail (its centre is midway between its wheels). */
+static void wheel_loads(const rv_model *m, const rv_params *p, int j, const double q[N], const double qd[N],
+                        const rv_rail *rl, double P[2])
+{
+    const double k1 = p->k_1v, c1 = p->c_1v, Gs = m->G_s;
+    double lever[2];
+    lever_weights(p->b, p->e, lever);
+    const double wa = lever[0], wb = lever[1];
+    const double R1 = k1 * (sparse_dot(&m->Ap_vert[2 * j], q) - rl->z) + c1 * (sparse_dot(&m->Ap_vert[2 * j], qd) - rl->vz);
+    const double R2 = k1 * (sparse_dot(&m->Ap_vert[2 * j + 1], q) - rl->z) + c1 * (sparse_dot(&m->Ap_vert[2 * j + 1], qd) - rl->vz);
+    const double inertia = 0.5 * p->M_w * rl->az;
+    P[0] = Gs + wa * R1 + wb * R2 - inertia;
+    P[1] = Gs + wb * R1 + wa * R2 - inertia;
+}
+
 void rv_wheel_rail(const rv_model *m, const rv_params *p, const double q[N], const double qd[N],
-                   const rv_rail rail[RV_NW], double F[RV_NF], rv_contact out[RV_NW])
+                   const rv_rail rail[RV_NW], const rv_rail_lat lat[RV_NW], double h, double F[RV_NF],
+                   rv_contact out[RV_NW])
 {
     /* local copies: F and out may alias p and m as far as C knows, so the compiler would reload
      * every parameter after each store otherwise (this runs once per force iteration) */
     const double b = p->b, v = p->v, mu = p->mu, d = p->d, lambda = p->lambda;
     const double k1 = p->k_1v, c1 = p->c_1v, Gs = m->G_s, k0 = m->k0, Mw = p->M_w;
     const double vgr = v * p->gamma / p->r;
+    const int rigid = p->k_r == 0.0;
     for (int j = 0; j < RV_NW; j++) {
         const rv_rail *rl = &rail[j];
         /* total wheel load P_1 + P_2 = 2 G_s + R_{2j-1} + R_{2j} - M_w az (eqs. 14-16); the
@@ -198,31 +264,79 @@ void rv_wheel_rail(const rv_model *m, const rv_params *p, const double q[N], con
         const double vn = vabs > lambda ? vabs : lambda;                 /* eq. (6) */
         const double mv = mu / vn; /* friction per newton of wheel load, per m/s of slip */
 
-        const double Ph1 = u > d ? k0 * (u - d) : 0.0;                    /* eq. (9) */
-        const double Ph2 = u < -d ? -k0 * (u + d) : 0.0;
+        double Ph1, Ph2, wr[2] = {0.0, 0.0};
+        if (rigid) {
+            Ph1 = u > d ? k0 * (u - d) : 0.0;                             /* eq. (9) */
+            Ph2 = u < -d ? -k0 * (u + d) : 0.0;
+        } else { /* eq. (9) through the rail's series element */
+            double Ph[2];
+            flange_forces(m, p, lat ? &lat[j] : NULL, h, u, Ph, wr);
+            Ph1 = Ph[0];
+            Ph2 = Ph[1];
+        }
 
         F[2 * j] = Ph2 - Ph1 - mv * P * vy;                               /* eq. (18) */
         F[2 * j + 1] = -mv * P * vx * b;
         if (out) { /* the individual wheels, eq. (16) with its lever rule */
-            double lever[2];
-            lever_weights(b, p->e, lever);
-            const double wa = lever[0], wb = lever[1];
-            const double R1 = k1 * (sparse_dot(&m->Ap_vert[2 * j], q) - rl->z) + c1 * (sparse_dot(&m->Ap_vert[2 * j], qd) - rl->vz);
-            const double R2 = k1 * (sparse_dot(&m->Ap_vert[2 * j + 1], q) - rl->z) + c1 * (sparse_dot(&m->Ap_vert[2 * j + 1], qd) - rl->vz);
+            double Pw[2];
+            wheel_loads(m, p, j, q, qd, rl, Pw);
             rv_contact *c = &out[j];
-            const double inertia = 0.5 * Mw * rl->az; /* the wheelset's centre is midway between its wheels */
-            c->P_1 = Gs + wa * R1 + wb * R2 - inertia;
-            c->P_2 = Gs + wb * R1 + wa * R2 - inertia;
+            c->P_1 = Pw[0];
+            c->P_2 = Pw[1];
             c->P_h1 = Ph1; c->P_h2 = Ph2;
             c->F_x1 = mv * c->P_1 * vx; c->F_x2 = mv * c->P_2 * vx;
             c->F_y1 = mv * c->P_1 * vy; c->F_y2 = mv * c->P_2 * vy;
             c->F_u = F[2 * j]; c->F_phi = F[2 * j + 1];
+            c->uy_1 = wr[0]; c->uy_2 = wr[1];
         }
     }
 }
 
+void rv_rail_lat_step(const rv_model *m, const rv_params *p, const double q[N], const rv_rail rail[RV_NW], double h,
+                      rv_rail_lat lat[RV_NW])
+{
+    for (int j = 0; j < RV_NW; j++) {
+        const double u = q[2 * j] - rail[j].y;
+        const double delta[2] = {u - p->d, -u - p->d};
+        for (int i = 0; i < 2; i++) {
+            double w, f;
+            rv_flange_series(m->k0, p->k_r, p->c_r, h, lat[j].w[i], lat[j].f[i], delta[i], &w, &f);
+            lat[j].w[i] = w;
+            lat[j].f[i] = f;
+        }
+    }
+}
+
+void rv_rail_lat_start(const rv_model *m, const rv_params *p, const double q[N], const rv_rail rail[RV_NW],
+                       rv_rail_lat lat[RV_NW])
+{
+    memset(lat, 0, sizeof(rv_rail_lat) * RV_NW);
+    if (p->k_r == 0.0) return;
+    for (int j = 0; j < RV_NW; j++) {
+        const double u = q[2 * j] - rail[j].y;
+        const double delta[2] = {u - p->d, -u - p->d};
+        for (int i = 0; i < 2; i++) {
+            if (p->c_r == 0.0)
+                rv_flange_series(m->k0, p->k_r, 0.0, 0.0, 0.0, 0.0, delta[i], &lat[j].w[i], NULL);
+            else
+                lat[j].f[i] = delta[i] > 0.0 ? m->k0 * delta[i] : 0.0; /* w = 0: all in the damper */
+        }
+    }
+}
+
+void rv_wheel_safety(const rv_model *m, const rv_params *p, const double q[N], const double qd[N],
+                     const rv_rail rail[RV_NW], const rv_rail_lat lat[RV_NW], double P[RV_NW][2], double Ph[RV_NW][2])
+{
+    for (int j = 0; j < RV_NW; j++) {
+        double w[2];
+        wheel_loads(m, p, j, q, qd, &rail[j], P[j]);
+        flange_forces(m, p, lat ? &lat[j] : NULL, 0.0, q[2 * j] - rail[j].y, Ph[j], w);
+    }
+}
+
 void rv_contact_rates(const rv_model *m, const rv_params *p, const double q[N], const double qd[N], const double qdd[N],
-                      const rv_rail rail[RV_NW], const rv_rail rate[RV_NW], rv_contact out[RV_NW])
+                      const rv_rail rail[RV_NW], const rv_rail rate[RV_NW], const rv_rail_lat lat[RV_NW],
+                      rv_contact out[RV_NW])
 {
     double lever[2];
     lever_weights(p->b, p->e, lever);
@@ -240,8 +354,22 @@ void rv_contact_rates(const rv_model *m, const rv_params *p, const double q[N], 
         memset(c, 0, sizeof *c);
         c->P_1 = wa * R1 + wb * R2 - inertia;
         c->P_2 = wb * R1 + wa * R2 - inertia;
-        c->P_h1 = u > p->d ? m->k0 * du : 0.0; /* eq. (9) differentiated */
-        c->P_h2 = u < -p->d ? -m->k0 * du : 0.0;
+        if (p->k_r == 0.0) {
+            c->P_h1 = u > p->d ? m->k0 * du : 0.0; /* eq. (9) differentiated */
+            c->P_h2 = u < -p->d ? -m->k0 * du : 0.0;
+        } else { /* through the series element: P_h = k0 (delta - w), delta' = +-du */
+            const double delta[2] = {u - p->d, -u - p->d}, ddelta[2] = {du, -du};
+            double Ph[2];
+            for (int i = 0; i < 2; i++) {
+                double w;
+                Ph[i] = rv_flange_series(m->k0, p->k_r, p->c_r, 0.0, lat[j].w[i], lat[j].f[i], delta[i], &w, NULL);
+                if (Ph[i] > 0.0) /* in contact */
+                    Ph[i] = p->c_r == 0.0 ? m->k0 * p->k_r / (m->k0 + p->k_r) * ddelta[i]
+                                          : m->k0 * (ddelta[i] - lat[j].f[i] / p->c_r);
+            }
+            c->P_h1 = Ph[0];
+            c->P_h2 = Ph[1];
+        }
     }
 }
 

@@ -23,6 +23,8 @@ typedef struct {
     double r, a_0, h_0, eta, G, a, c, e, f, b_v, b_f, h_f, b, gamma, d, mu, g;
     double v;      /* service speed v-bar, m/s */
     double lambda; /* friction smoothing speed of eq. (6), m/s */
+    double k_r, c_r; /* lateral rail stiffness (N/m) and damping (N s/m) in series with the flange
+                      * spring k0 (docs/model.md, lateral rail compliance); k_r = 0: a rigid rail */
 } rv_params;
 
 /* Every field of rv_params, for X-macro loops (e.g. filling it from values by name).
@@ -31,8 +33,8 @@ typedef struct {
     X(M_w) X(J_wz) X(M_f) X(J_fx) X(J_fy) X(J_fz) X(M_b) X(J_bx) X(J_by) X(J_bz)             \
     X(k_1v) X(c_1v) X(k_1h) X(c_1h) X(k_1phi) X(c_1phi) X(k_2v) X(c_2v) X(k_2h) X(c_2h)       \
     X(k_2phi) X(c_2phi) X(r) X(a_0) X(h_0) X(eta) X(G) X(a) X(c) X(e) X(f) X(b_v) X(b_f)      \
-    X(h_f) X(b) X(gamma) X(d) X(mu) X(g) X(v) X(lambda)
-#define RV_NPARAMS 41
+    X(h_f) X(b) X(gamma) X(d) X(mu) X(g) X(v) X(lambda) X(k_r) X(c_r)
+#define RV_NPARAMS 43
 
 /* Rail motion under one wheelset (docs/model.md, "Rail inputs"); all zero = the paper's rigid
  * track. Rates and the acceleration are taken along the moving wheelset. */
@@ -43,12 +45,21 @@ typedef struct {
                    * coordinate of its own, rides on the rail, so its mass M_w is accelerated with it */
 } rv_rail;
 
+/* The lateral rail under the two wheels of one wheelset when it is compliant (k_r > 0): a
+ * massless Kelvin element, spring k_r and damper c_r in parallel, in series with the flange
+ * spring k0, so P_h = k0 (delta - w) = k_r w + c_r w' while the flange touches (docs/model.md). */
+typedef struct {
+    double w[2]; /* outward deflection of the rail at wheel 1 (+y side) and wheel 2 (-y side), m */
+    double f[2]; /* force in the damper, c_r w', N */
+} rv_rail_lat;
+
 /* Wheel-rail quantities of one wheelset (wheel 1 on the +y side). */
 typedef struct {
     double P_1, P_2;   /* vertical wheel loads, N (eq. 15 + 16, less half the wheelset's inertia M_w az) */
     double P_h1, P_h2; /* flange forces, N (eq. 9) */
     double F_x1, F_x2, F_y1, F_y2; /* Coulomb friction, N (eq. 6) */
     double F_u, F_phi; /* generalised loads of eq. (18): N and N m */
+    double uy_1, uy_2; /* outward rail deflection at wheels 1 and 2, m (0 on a rigid rail) */
 } rv_contact;
 
 /* Sparse row of A_p: the primary vertical deformations that set the wheel loads (eq. 16). */
@@ -76,6 +87,7 @@ typedef struct {
     double C[RV_NDOF * RV_NDOF];
     double G_s;                     /* static wheel load, eq. (15), N */
     double k0;                      /* flange stiffness, eqs. (7)-(8), N/m */
+    double A_f;                     /* sheared section of the flange c_0 h_0 (eqs. 7-8), m2 */
     rv_sparse_row Ap_vert[2 * RV_NW]; /* A_p rows 1-8, the vertical primary elements: rows 2j-1, 2j
                                        * (0-based 2j-2, 2j-1) are the two springs over wheelset j */
     rv_row_pair Ap_vert_pair[RV_NW];  /* A_p,2j-1 + A_p,2j per wheelset j, for the total load in F */
@@ -100,18 +112,48 @@ int rv_force_dependencies(const rv_model *m, int dep[RV_NDOF]);
  * per-wheelset contact quantities. The wheel loads are the contact forces: the primary springs'
  * and dampers' share of eq. (16) less the inertia of the wheelset riding on the rail,
  * P_1 + P_2 = 2 G_s + R_{2j-1} + R_{2j} - M_w az (z down), so the friction of eq. (6) grows
- * with the same load the rails carry. */
+ * with the same load the rails carry.
+ * On a compliant rail (p->k_r > 0) `lat` holds the committed rail state at t_n and h the time
+ * from t_n to the instant of q (the trial of a step; 0: q is the committed state itself): the
+ * rail deflection at that instant is solved with the trapezoidal rule (rv_rail_lat_step). On a
+ * rigid rail lat and h are not read (lat may be NULL) and F is the paper's, bit for bit. */
 void rv_wheel_rail(const rv_model *m, const rv_params *p, const double q[RV_NDOF],
-                   const double qd[RV_NDOF], const rv_rail rail[RV_NW], double F[RV_NF],
-                   rv_contact out[RV_NW]);
+                   const double qd[RV_NDOF], const rv_rail rail[RV_NW], const rv_rail_lat lat[RV_NW],
+                   double h, double F[RV_NF], rv_contact out[RV_NW]);
+
+/* One side of the series element: the flange force P (N) and the rail deflection *w (m) at
+ * penetration delta = |u| - d (m, negative: clearance left) after h seconds from the committed
+ * (w_n, f_n). Trapezoidal rule, c_r (w - w_n) = h/2 (f_n + f) with f = P - k_r w and
+ * P = k0 max(0, delta - w): one linear equation per branch, exactly one branch consistent (the
+ * residual is increasing in w). c_r = 0: the static series spring, P = k0 k_r/(k0 + k_r) delta.
+ * c_r > 0 and h = 0: w = w_n (the damper does not let the rail jump). The new damper force is
+ * written to *f (may be NULL). */
+double rv_flange_series(double k0, double k_r, double c_r, double h, double w_n, double f_n, double delta,
+                        double *w, double *f);
+
+/* Advance the committed rail state by a step of h to the committed q (p->k_r > 0). */
+void rv_rail_lat_step(const rv_model *m, const rv_params *p, const double q[RV_NDOF], const rv_rail rail[RV_NW],
+                      double h, rv_rail_lat lat[RV_NW]);
+
+/* The rail state at the start: undeflected; with c_r > 0 the damper carries any initial flange
+ * force (f = k0 max(0, delta)), with c_r = 0 the springs share it statically. */
+void rv_rail_lat_start(const rv_model *m, const rv_params *p, const double q[RV_NDOF], const rv_rail rail[RV_NW],
+                       rv_rail_lat lat[RV_NW]);
+
+/* What the safety checks read after a step, cheaply (no friction): the wheel loads P[j][0..1]
+ * (eq. 16, as rv_wheel_rail's P_1, P_2) and the flange forces Ph[j][0..1] at the committed state. */
+void rv_wheel_safety(const rv_model *m, const rv_params *p, const double q[RV_NDOF], const double qd[RV_NDOF],
+                     const rv_rail rail[RV_NW], const rv_rail_lat lat[RV_NW], double P[RV_NW][2],
+                     double Ph[RV_NW][2]);
 
 /* Time derivatives of the wheel loads P_1, P_2 and flange forces P_h1, P_h2 of rv_wheel_rail
  * (those fields of `out`; the others 0) at (q, q', q''), the rail under wheelset j moving at
  * rate[j] (each field the time derivative of the same field of rail[j]). The flange force's is
- * the one-sided k0 (u' - y_r') while in contact. */
+ * the one-sided k0 (u' - y_r') while in contact; on a compliant rail k0 (delta' - w') with
+ * w' = f / c_r from the committed `lat`, or the series stiffness times delta' when c_r = 0. */
 void rv_contact_rates(const rv_model *m, const rv_params *p, const double q[RV_NDOF], const double qd[RV_NDOF],
                       const double qdd[RV_NDOF], const rv_rail rail[RV_NW], const rv_rail rate[RV_NW],
-                      rv_contact out[RV_NW]);
+                      const rv_rail_lat lat[RV_NW], rv_contact out[RV_NW]);
 
 /* The load that the rails' vertical motion puts on the trucks through the primary vertical
  * springs and dampers: their deformation is (truck terms) - z_r (docs/model.md, rail inputs), so
