@@ -97,7 +97,8 @@ class FMU:
                                  _num(v.max if v.max is not None else (dt.max if dt else None)),
                                  dt.name if dt else None))
         self.by_name = {v.name: v for v in self.vars}
-        self.n_vars = len(self.vars)
+        # the wrapper's table: one row per value reference up to the largest (unused ones refused)
+        self.n_vars = max(v.vr for v in self.vars) + 1 if self.vars else 0
         de = self.md.defaultExperiment
         self.step = float(de.stepSize) if de is not None and de.stepSize else 1e-3
         self._declare()

@@ -82,11 +82,13 @@ class Probe:
 def vehicle_points() -> Iterator[tuple[Probe, dict[str, float]]]:
     """Hunting at 260 km/h after 1.5 s; then rail positions that put every wheelset 1.5 d into
     flange contact on side 1, then on side 2 (the slip is then saturated: |v| > lambda), on rails
-    that move and accelerate vertically."""
+    that move and accelerate vertically. Rigid rail, then a compliant one without damping (its
+    deflection follows the flange penetration at once) and with (the damper holds it)."""
     fmu = load("RailVehicle")
     d = fmu.by_name["d"].start
-    for side in (+1.0, -1.0):
-        p = Probe(fmu, {"v": 260 / 3.6})
+    rails = ({}, {"k_r": 5e7}, {"k_r": 5e7, "c_r": 2e5})
+    for side, rail_params in ((s, r) for r in rails for s in (+1.0, -1.0)):
+        p = Probe(fmu, {"v": 260 / 3.6} | rail_params)
         for _ in range(1500):
             p.step({})
         rail = {}

@@ -217,6 +217,23 @@ def test_every_function_checks_the_calling_sequence(fmu, state):
     assert not problems, "\n".join(problems)
 
 
+def test_a_value_reference_left_free_is_refused_by_get_and_set_naming_it(fmu):
+    """Blocks of value references are reserved per feature, so a model description may leave some
+    free: every get and set of one is an error naming the reference, and changes nothing."""
+    used = {v.vr for v in fmu.vars}
+    free = [vr for vr in range(fmu.n_vars) if vr not in used]
+    if not free:
+        pytest.skip(f"{fmu.identifier} uses every value reference below {fmu.n_vars}")
+    s = started(fmu)
+    before = s.all_reals()
+    assert s.get_real([free[0]])[0] == F.ERROR
+    assert f"unused value reference {free[0]}" in s.messages()[-1]
+    s2 = started(fmu)
+    assert s2.set_real([free[-1]], [1.0]) == F.ERROR
+    assert f"unused value reference {free[-1]}" in s2.messages()[-1]
+    assert np.array_equal(np.asarray(s2.all_reals()).view(np.uint64), np.asarray(before).view(np.uint64))
+
+
 def test_error_state_refuses_work_until_reset(fmu):
     s = started(fmu)
     assert s.set_real([fmu.n_vars], [1.0]) == F.ERROR
@@ -368,9 +385,11 @@ def test_model_description_states_ranges(fmu):
 
 
 def test_model_description_is_self_consistent(fmu):
-    """What the checkers leave out: value references 0..N-1, each once (the wrapper indexes by
-    them), and every start value inside its [min, max]."""
-    assert sorted(v.vr for v in fmu.vars) == list(range(fmu.n_vars))
+    """What the checkers leave out: value references each used once, below the wrapper's table
+    size (it indexes by them; references left free between blocks are refused), and every start
+    value inside its [min, max]."""
+    vrs = sorted(v.vr for v in fmu.vars)
+    assert len(set(vrs)) == len(vrs) and vrs[0] == 0 and vrs[-1] == fmu.n_vars - 1
     outside = [(v.name, v.start, v.min, v.max) for v in fmu.vars if v.start is not None
                and ((v.min is not None and v.start < v.min) or (v.max is not None and v.start > v.max))]
     assert not outside

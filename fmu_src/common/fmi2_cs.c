@@ -192,7 +192,7 @@ static void set_start_values(fmu_state *s)
 
 static const char *type_name(fmu_type t)
 {
-    return t == FMU_REAL ? "Real" : t == FMU_INTEGER ? "Integer" : "Boolean";
+    return t == FMU_REAL ? "Real" : t == FMU_INTEGER ? "Integer" : t == FMU_BOOLEAN ? "Boolean" : "none (not used)";
 }
 
 /* Why `value` may not be given to variable vr now (NULL if it may). */
