@@ -1,0 +1,234 @@
+"""The lateral rail compliance in series with the flange contact (docs/model.md, "Lateral rail
+compliance") against closed forms, the dissipation and energy of the element, and the direction
+of its effect on a hunting run; and the safety warnings the vehicle FMU logs.
+
+A massless rail carries a spring k_r and a damper c_r in parallel, in series with the flange
+spring k0 of eq. (7). Held penetrations are made by a wheelset so heavy (1e15 kg, friction off)
+that the flange force does not move it within the test: the element then sees a constant
+penetration, for which the closed forms are elementary.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import fmi2_ctypes as F
+from railfmu import simulate
+from railfmu.analyses.assessment import y_over_q
+from railfmu.core.errors import FMUNotBuiltError
+from railfmu.core.fmu import fmu_path
+
+WHEELS = [(j, i) for j in range(1, 5) for i in (1, 2)]
+
+
+@pytest.fixture(scope="module")
+def fmu() -> F.FMU:
+    try:
+        return F.FMU(fmu_path("RailVehicle"))
+    except FMUNotBuiltError:
+        pytest.skip("RailVehicle.fmu is not built")
+
+
+def k0_of(fmu: F.FMU) -> float:
+    """Eqs. (7)-(8) from the model description's start values (independent of the C code)."""
+    s = {n: float(fmu.by_name[n].start) for n in ("r", "a_0", "h_0", "eta", "G")}
+    c0 = math.sqrt((2 * s["r"] + s["a_0"]) * s["a_0"])
+    return s["eta"] * s["G"] * c0 * s["h_0"] / s["a_0"]
+
+
+def held(fmu: F.FMU, delta: float, side: int, params: dict[str, float]) -> F.Slave:
+    """Wheelset 1 started `delta` m into flange contact on side 1 (+y) or 2 (-y), too heavy to
+    move, without friction."""
+    d = float(fmu.by_name["d"].start)
+    s = fmu.instantiate()
+    values = {"M_w": 1e15, "J_wz": 1e15, "mu": 0.0, "q_start[1]": (d + delta) * (1 if side == 1 else -1)} | params
+    assert s.init(values) == F.OK, s.messages()
+    return s
+
+
+@pytest.mark.parametrize("k_r", [1e7, 5e7, 1e8])
+@pytest.mark.parametrize("side", [1, 2])
+def test_without_damping_the_flange_force_is_the_series_spring(fmu, k_r, side):
+    """c_r = 0: P_h = k0 k_r / (k0 + k_r) delta for a held penetration delta, the rail deflection
+    P_h / k_r, at the start and after steps."""
+    k0, d, delta = k0_of(fmu), float(fmu.by_name["d"].start), 1e-3
+    s = held(fmu, delta, side, {"k_r": k_r})
+    for step in range(3):
+        u = s.get("q[1]")
+        pen = (u - d) if side == 1 else (-u - d)
+        P = s.get(f"wheelset[1].P_h{side}")
+        assert P == pytest.approx(k0 * k_r / (k0 + k_r) * pen, rel=1e-12)
+        assert s.get(f"wheelset[1].rail.uy_{side}") == pytest.approx(P / k_r, rel=1e-12)
+        assert s.get(f"wheelset[1].P_h{3 - side}") == 0.0 and s.get(f"wheelset[1].rail.uy_{3 - side}") == 0.0
+        assert s.do_step(step * 1e-3, 1e-3) == F.OK
+    s.free()
+
+
+def test_a_stiff_rail_tends_to_the_paper_and_zero_means_rigid(fmu):
+    """k_r -> infinity gives k0 delta (eq. 9); k_r = 0 is the rigid rail itself, bit for bit."""
+    k0, delta = k0_of(fmu), 1e-3
+    rigid = held(fmu, delta, 1, {})
+    stiff = held(fmu, delta, 1, {"k_r": 1e16})
+    zero = held(fmu, delta, 1, {"k_r": 0.0, "c_r": 1e5})
+    P = rigid.get("wheelset[1].P_h1")
+    assert P == pytest.approx(k0 * delta, rel=1e-12)
+    assert stiff.get("wheelset[1].P_h1") == pytest.approx(P, rel=1e-5)
+    assert stiff.get("wheelset[1].P_h1") < P
+    assert zero.get("wheelset[1].P_h1") == P and zero.get("wheelset[1].rail.uy_1") == 0.0
+
+
+def test_with_damping_a_held_penetration_relaxes_as_the_kelvin_element(fmu):
+    """c_r > 0, penetration delta held from t = 0 with the rail at rest: the damper takes the
+    first load, then P_h(t) = k_s delta + (k0 - k_s) delta exp(-t / tau) and
+    w(t) = k0 delta / (k0 + k_r) (1 - exp(-t / tau)), k_s = k0 k_r / (k0 + k_r),
+    tau = c_r / (k0 + k_r). tau = 10 ms is 100 internal steps: the trapezoidal rule's error is
+    of order (h / tau)^2 / 12, below 1e-5 of the load."""
+    k0, d, delta, k_r = k0_of(fmu), float(fmu.by_name["d"].start), 1e-3, 5e7
+    tau = 1e-2
+    c_r = tau * (k0 + k_r)
+    s = held(fmu, delta, 1, {"k_r": k_r, "c_r": c_r})
+    ks = k0 * k_r / (k0 + k_r)
+    t, worst_P, worst_w = 0.0, 0.0, 0.0
+    for _ in range(60):
+        pen = s.get("q[1]") - d
+        P_exact = ks * pen + (k0 - ks) * pen * math.exp(-t / tau)
+        w_exact = k0 * pen / (k0 + k_r) * (1 - math.exp(-t / tau))
+        worst_P = max(worst_P, abs(s.get("wheelset[1].P_h1") - P_exact) / (k0 * delta))
+        worst_w = max(worst_w, abs(s.get("wheelset[1].rail.uy_1") - w_exact) / delta)
+        assert s.do_step(t, 1e-3) == F.OK
+        t += 1e-3
+    assert s.get("wheelset[1].P_h1") < 0.01 * k0 * delta      # relaxed most of the way to k_s delta
+    assert worst_P < 1e-4 and worst_w < 1e-4
+    s.free()
+
+
+def test_the_rail_damper_dissipates_and_the_element_keeps_its_energy():
+    """Hunting with flange impacts at 250 km/h on a compliant, damped rail, sampled at every
+    internal step. Per step the damper's work (f_n + f_{n+1})/2 (w_{n+1} - w_n), f = P_h - k_r w,
+    is >= 0 (the trapezoidal rule makes it c_r/h (w_{n+1} - w_n)^2), and the work of the wheel
+    on the element, the integral of P_h d(delta), equals the dissipation plus the energy
+    ½ k0 (delta - w)^2 + ½ k_r w^2 it holds at the end."""
+    k_r, c_r, h = 5e7, 2e5, 1e-4
+    r = simulate(speed_kmh=250, duration=3.0, output_interval=h, progress=False,
+                 start_values={"k_r": k_r, "c_r": c_r, "qd_start[1]": 0.3})
+    d = 0.015
+    total_D = total_W = total_E = 0.0
+    scale = 0.0
+    for j, i in WHEELS:
+        P = r[f"wheelset[{j}].P_h{i}"]
+        w = r[f"wheelset[{j}].rail.uy_{i}"]
+        u = r[f"q[{2 * j - 1}]"]
+        delta = (u - d) if i == 1 else (-u - d)
+        f = P - k_r * w
+        D = 0.5 * (f[1:] + f[:-1]) * np.diff(w)
+        scale = max(scale, float(np.max(P)) * 1e-3)
+        assert D.min() >= -1e-9 * max(1.0, float(np.max(np.abs(D))))
+        total_D += float(D.sum())
+        total_W += float(np.sum(0.5 * (P[1:] + P[:-1]) * np.diff(delta)))
+        k0 = P[P > 0] / (delta[P > 0] - w[P > 0])
+        k0 = float(np.median(k0)) if k0.size else 2e10
+        e = np.where(P > 0, delta - w, 0.0)
+        total_E += 0.5 * k0 * e[-1] ** 2 + 0.5 * k_r * w[-1] ** 2 - (0.5 * k0 * e[0] ** 2 + 0.5 * k_r * w[0] ** 2)
+    assert scale > 1.0, "no flange impact in the run"
+    assert total_D > 0.0
+    assert total_W == pytest.approx(total_D + total_E, rel=0.05)
+
+
+def peaks(k_r: float, c_r: float = 0.0) -> tuple[float, float]:
+    """Largest flange force (N) and Y/Q over 2-5 s of hunting at 250 km/h (the first impacts
+    come at about 2 s)."""
+    r = simulate(speed_kmh=250, duration=5.0, output_interval=1e-3, progress=False,
+                 start_values={"k_r": k_r, "c_r": c_r, "qd_start[1]": 0.3})
+    m = r["time"] >= 1.0
+    Ph = max(float(np.max(r[f"wheelset[{j}].P_h{i}"][m])) for j, i in WHEELS)
+    yq = max(float(np.max(x[m])) for j in range(1, 5) for x in y_over_q(r, j))
+    return Ph, yq
+
+
+def test_a_compliant_rail_lowers_the_peak_flange_force_and_y_over_q():
+    """k_r from 1e7 to 1e8 N/m against the rigid rail at 250 km/h: the peak flange force and
+    Y/Q fall severalfold (measured: 1.33 MN and Y/Q 20.6 rigid, 36-97 kN and 0.47-1.44), and a
+    softer rail gives the lower ones (an impact on a spring k: force ~ sqrt(k))."""
+    P_rigid, yq_rigid = peaks(0.0)
+    assert P_rigid > 5e5 and yq_rigid > 5.0
+    last = None
+    for k_r in (1e7, 1e8):
+        P, yq = peaks(k_r)
+        assert 0.0 < P < P_rigid / 4 and yq < yq_rigid / 4
+        if last is not None:
+            assert P > 1.3 * last[0] and yq > 1.3 * last[1]
+        last = (P, yq)
+    P, yq = peaks(5e7, 2e5)
+    assert 0.0 < P < P_rigid / 4 and yq < yq_rigid / 4
+
+
+def test_state_save_restore_and_serialize_keep_the_rail_deflection(fmu):
+    """The rail deflection and damper force are part of the FMU state: a run restored from a
+    saved (or serialized and read back) state continues bit for bit."""
+    s = fmu.instantiate()
+    assert s.init({"k_r": 5e7, "c_r": 2e5, "v": 250 / 3.6, "qd_start[1]": 0.3}) == F.OK
+    t = 0.0
+    for _ in range(2050):
+        assert s.do_step(t, 1e-3) == F.OK
+        t += 1e-3
+    names = [f"wheelset[{j}].rail.uy_{i}" for j, i in WHEELS] + [f"wheelset[{j}].P_h{i}" for j, i in WHEELS]
+    assert any(s.get(n) != 0.0 for n in names[:8]), "the rail is not deflected at the save point"
+    st, saved = s.get_state()
+    assert st == F.OK
+    st, blob = s.serialize(saved)
+    assert st == F.OK
+
+    def run(k: int) -> list[float]:
+        tt = t
+        for _ in range(k):
+            assert s.do_step(tt, 1e-3) == F.OK
+            tt += 1e-3
+        return [s.get(n) for n in names]
+
+    first = run(200)
+    assert s.set_state(saved) == F.OK
+    assert run(200) == first
+    other = fmu.instantiate()
+    assert other.init({"k_r": 5e7, "c_r": 2e5, "v": 250 / 3.6, "qd_start[1]": 0.3}) == F.OK
+    st, back = other.deserialize(blob)
+    assert st == F.OK and other.set_state(back) == F.OK
+    s.free()
+    s = other
+    assert run(200) == first
+    s.free()
+
+
+def test_a_lifting_wheel_and_an_overstressed_flange_are_logged_as_warnings(fmu):
+    """Rigid rail, hard impacts at 250 km/h: the flange shear stress passes tau_max (logged in
+    logStatusWarning, and maxFlangeForce records the peak); a low tau_max warns sooner, 0 never.
+    A wheel that lifts (Q < 0) is logged too and minWheelLoad goes below 0."""
+    def run(params: dict[str, float], steps: int = 3000) -> F.Slave:
+        s = fmu.instantiate(logging_on=True)
+        assert s.init({"v": 250 / 3.6, "qd_start[1]": 0.3} | params) == F.OK, s.messages()
+        t = 0.0
+        for _ in range(steps):
+            assert s.do_step(t, 1e-3) == F.OK
+            t += 1e-3
+        return s
+
+    s = run({})
+    warn = s.messages("logStatusWarning")
+    assert any("shear stress" in m and "tau_max" in m for m in warn), warn[:3]
+    r, a0, h0 = (float(fmu.by_name[n].start) for n in ("r", "a_0", "h_0"))
+    assert s.get("maxFlangeForce") > float(fmu.by_name["tau_max"].start) * math.sqrt((2 * r + a0) * a0) * h0
+    off = run({"tau_max": 0.0})
+    assert not any("shear stress" in m for m in off.messages("logStatusWarning"))
+    soft = run({"k_r": 5e7})
+    assert not any("shear stress" in m for m in soft.messages("logStatusWarning"))
+    assert soft.get("maxFlangeForce") < 2e5 and soft.get("minWheelLoad") > 0.0
+    # a wheel lifts: the rail under wheelset 1 dropping away at 100 m/s2 (z down) unloads both
+    # its wheels by M_w az / 2 = 120 kN, more than the static 68 kN
+    lift = fmu.instantiate(logging_on=True)
+    assert lift.init({"wheelset[1].rail.az": 100.0}) == F.OK
+    assert lift.do_step(0.0, 1e-3) == F.OK
+    assert lift.get("minWheelLoad") < 0.0
+    assert any("lifts" in m and "wheelset 1" in m for m in lift.messages("logStatusWarning"))
+    for x in (s, off, soft, lift):
+        x.free()
