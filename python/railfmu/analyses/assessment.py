@@ -9,11 +9,12 @@ run's bridge figures: railfmu.analyses.bridge.
 from __future__ import annotations
 
 import math
+from typing import Mapping, Sequence
 
 import numpy as np
 
 from ..core.errors import ParameterError
-from ..core.fmu import WHEELSETS
+from ..core.fmu import WHEELSETS, fmu_path, start_values
 
 #: EN 1991-2 peak deck acceleration limit for ballasted decks, m/s^2 (docs/references.md: verify)
 DECK_LIMIT_BALLASTED = 3.5
@@ -149,3 +150,102 @@ def track_summary(res, settle: float, a: float) -> dict:
                         max_abs_body_lateral_acc=float(np.max(np.abs(acc["lateral_centre"]))),
                         max_abs_body_vertical_acc=float(np.max(np.abs(acc["vertical_centre"])))))
     return dict(vehicles=out, settle_s=settle)
+
+
+# ---- wheel safety and the limits of the paper's wheel-rail model ---------------------------------
+
+#: wheel-unloading ratio dQ/Q0 limit (docs/references.md: verify)
+UNLOADING_LIMIT = 0.6
+
+
+def static_wheel_load(params: Mapping[str, float]) -> float:
+    """Q0 = G_s of eq. (15), N: 0.5 (0.25 M_b + 0.5 M_f + M_w) g from the vehicle's parameters."""
+    return 0.5 * (0.25 * params["M_b"] + 0.5 * params["M_f"] + params["M_w"]) * params["g"]
+
+
+def flange_force_bound(params: Mapping[str, float]) -> float:
+    """The flange force (N) at which the flange's shear stress P_h / (c_0 h_0) reaches tau_max
+    (eqs. 7-8: c_0 = sqrt((2 r + a_0) a_0)); inf when tau_max = 0 (no check)."""
+    if params["tau_max"] <= 0:
+        return math.inf
+    c0 = math.sqrt((2 * params["r"] + params["a_0"]) * params["a_0"])
+    return params["tau_max"] * c0 * params["h_0"]
+
+
+def wheel_safety(records: Sequence[np.ndarray], overrides: Mapping[str, float] | None = None,
+                 flange_angle: float = 70.0, flange_mu: float = 0.36, start: float = 0.0) -> dict:
+    """Y/Q, Nadal's limit and the wheel-unloading ratio together, and the warnings that tell
+    where the paper's wheel-rail model stops holding, for vehicle records (the recorded
+    outputs of railfmu.simulate or of each co-simulated vehicle) from time `start` (s) on.
+    `overrides` are the vehicles' parameter values that differ from the FMU's start values (SI).
+
+    Returns a dict: max_YQ (over the samples with Q > 0), nadal_limit (flange angle in degrees,
+    friction coefficient flange_mu), min_wheel_load_N, static_wheel_load_N (Q0, eq. 15),
+    max_unloading_ratio (dQ/Q0 = (Q0 - Q_min)/Q0: 1 when a wheel is unloaded, > 1 when it
+    lifts), unloading_limit, max_flange_force_N, flange_force_bound_N (flange_force_bound),
+    rail (k_r, c_r) and warnings (one sentence each). The extremes include the FMU's
+    minWheelLoad and maxFlangeForce (every internal step since the start) where recorded and
+    start = 0, so that an event between two samples is not missed."""
+    p = start_values(fmu_path("RailVehicle"))
+    p.update(overrides or {})
+    Q0 = static_wheel_load(p)
+    bound = flange_force_bound(p)
+    yq, q_min, ph_max = -math.inf, math.inf, 0.0
+    where_q, where_ph = "", ""
+    for k, veh in enumerate(records):
+        m = veh["time"] >= start
+        if not np.any(m):
+            continue
+        label = f"vehicle {k + 1}, " if len(records) > 1 else ""
+        for j in WHEELSETS:
+            for i, r in enumerate(y_over_q(veh, j), start=1):
+                Q = veh[f"wheelset[{j}].P_{i}"][m]
+                loaded = Q > 0
+                if np.any(loaded):
+                    yq = max(yq, float(np.max(r[m][loaded])))
+                n = int(np.argmin(Q))
+                if Q[n] < q_min:
+                    q_min = float(Q[n])
+                    where_q = f"{label}wheel {i} of wheelset {j}, t = {float(veh['time'][m][n]):.3f} s"
+                Ph = veh[f"wheelset[{j}].P_h{i}"][m]
+                n = int(np.argmax(Ph))
+                if Ph[n] > ph_max:
+                    ph_max = float(Ph[n])
+                    where_ph = f"{label}wheel {i} of wheelset {j}, t = {float(veh['time'][m][n]):.3f} s"
+        names = veh.dtype.names or ()
+        if start <= veh["time"][0] and "minWheelLoad" in names and float(veh["minWheelLoad"][-1]) < q_min:
+            q_min = float(veh["minWheelLoad"][-1])
+            where_q = f"{label}at an internal step between two recorded samples"
+        if start <= veh["time"][0] and "maxFlangeForce" in names and float(veh["maxFlangeForce"][-1]) > ph_max:
+            ph_max = float(veh["maxFlangeForce"][-1])
+            where_ph = f"{label}at an internal step between two recorded samples"
+    nadal = nadal_limit(flange_angle, flange_mu)
+    unloading = (Q0 - q_min) / Q0 if Q0 > 0 and math.isfinite(q_min) else float("nan")
+    warn = []
+    if q_min < 0:
+        warn.append(f"a wheel lifts: vertical wheel load Q down to {q_min / 1e3:.1f} kN ({where_q}); the paper's "
+                    "model assumes a wheel never leaves the rail, so the results are outside it from there on")
+    if ph_max > bound:
+        warn.append(f"flange force up to {ph_max / 1e3:.0f} kN ({where_ph}), {ph_max / Q0:.1f} times the static "
+                    f"wheel load: the flange's shear stress passes tau_max = {p['tau_max'] / 1e6:.0f} MPa, beyond "
+                    "the linear elastic flange of eq. 7"
+                    + ("; on a rigid rail (k_r = 0) the contact is ~2e10 N/m stiff: a lateral rail stiffness "
+                       "k_r of 1e7-1e8 N/m in series is closer to a real track" if p["k_r"] == 0 else ""))
+    if math.isfinite(yq) and yq > nadal:
+        warn.append(f"max Y/Q {yq:.2f} is above Nadal's flange-climbing limit {nadal:.2f}")
+    if math.isfinite(unloading) and q_min >= 0 and unloading > UNLOADING_LIMIT:
+        warn.append(f"wheel-unloading ratio dQ/Q0 = {unloading:.2f} is above {UNLOADING_LIMIT}")
+    return dict(max_YQ=yq if math.isfinite(yq) else float("nan"), nadal_limit=nadal, min_wheel_load_N=q_min,
+                static_wheel_load_N=Q0, max_unloading_ratio=unloading, unloading_limit=UNLOADING_LIMIT,
+                max_flange_force_N=ph_max, flange_force_bound_N=bound, rail=dict(k_r=p["k_r"], c_r=p["c_r"]),
+                warnings=warn)
+
+
+def safety_line(s: Mapping) -> str:
+    """One line with Y/Q, Nadal's limit and the wheel-unloading ratio together (a wheel_safety
+    result), as every command prints it."""
+    rail = "rigid rail" if s["rail"]["k_r"] == 0 else f"rail k_r = {s['rail']['k_r']:.3g} N/m, c_r = {s['rail']['c_r']:.3g} N s/m"
+    return (f"max Y/Q {s['max_YQ']:.3f} (Nadal limit {s['nadal_limit']:.2f}), wheel unloading dQ/Q0 "
+            f"{s['max_unloading_ratio']:.2f} (limit {s['unloading_limit']:g}; Q min {s['min_wheel_load_N'] / 1e3:.1f} kN, "
+            f"Q0 {s['static_wheel_load_N'] / 1e3:.1f} kN), max flange force {s['max_flange_force_N'] / 1e3:.1f} kN "
+            f"({rail})")

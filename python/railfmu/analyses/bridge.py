@@ -16,7 +16,8 @@ from .assessment import (DECK_LIMIT_BALLASTED, YQ_ACCEPTANCE, bridge_frequencies
                          sliding_mean, y_over_q)
 
 #: the vehicle outputs a bridge summary reads (wheel loads and forces)
-WHEEL_RECORD = [f"wheelset[{j}].{s}" for j in WHEELSETS for s in ("P_1", "P_2", "P_h1", "P_h2", "F_y1", "F_y2")]
+WHEEL_RECORD = ([f"wheelset[{j}].{s}" for j in WHEELSETS for s in ("P_1", "P_2", "P_h1", "P_h2", "F_y1", "F_y2")]
+                + ["minWheelLoad", "maxFlangeForce"])
 
 #: EN 1991-2 counts deck accelerations up to max(30 Hz, 1.5 n0, n3) (docs/references.md: verify)
 EN_MIN_CUTOFF_HZ = 30.0

@@ -2,6 +2,10 @@
 from __future__ import annotations
 
 import argparse
+import sys
+from typing import Mapping
+
+from ..analyses.assessment import safety_line
 
 
 class UsageError(ValueError):
@@ -21,6 +25,14 @@ def parse_set(items: list[str] | None, flag: str = "--set") -> dict[str, float]:
         except ValueError:
             raise UsageError(f"{flag} {item!r}: {v!r} is not a number") from None
     return out
+
+
+def print_safety(s: Mapping) -> None:
+    """Y/Q, Nadal's limit and the wheel unloading on one line (a wheel_safety result), then each
+    of its warnings as a `warning:` line on stderr."""
+    print(f"safety   {safety_line(s)}")
+    for w in s["warnings"]:
+        print(f"warning: {w}", file=sys.stderr)
 
 
 def positive(kind):

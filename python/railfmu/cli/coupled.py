@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analyses.assessment import DECK_LIMIT_BALLASTED, resonance_speeds, track_summary
+from ..analyses.assessment import DECK_LIMIT_BALLASTED, resonance_speeds, track_summary, wheel_safety
 from ..analyses.bridge import acceleration_cutoff, bridge_summary, deck_frequencies, resonance_curve
 from ..core.results import write_csv
 from ..core.units import KMH
@@ -20,7 +20,7 @@ from ..cosim.components import ProfileComponent
 from ..cosim.ssp import write_ssp
 from ..cosim.trains import VEHICLE_SPACING, TrackSpec, cosimulate, truck_centre_offset, vehicle_name
 from ..plots import plot_bridge, plot_resonance, plot_track, plot_wheels
-from .common import UsageError, parse_set
+from .common import UsageError, parse_set, print_safety
 
 #: bridge span of the coupled commands, m
 DEFAULT_SPAN = 25.0
@@ -88,6 +88,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
     track = _track_arg(args, args.speed / KMH)
     r = cosimulate(args.vehicles, args.speed, args.duration, bridge=bp, track=track, **common, progress=args.progress)
     sm = bridge_summary(r, f_cut, args.flange_angle, args.flange_mu)
+    sm["safety"] = wheel_safety(r.vehicles, vsv, args.flange_angle, args.flange_mu)
     sm.update(n0_hz=float(freqs[0]), vehicles=args.vehicles, span_m=args.span,
               acceleration_low_pass_hz=f_cut, duration_s=r.info["duration"], H_s=args.H, method=args.method)
     write_csv(r.bridge, out / "bridge.csv")
@@ -104,6 +105,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
           f"{'exceeded' if sm['max_deck_acceleration_ms2'] > DECK_LIMIT_BALLASTED else 'met'})")
     print(f"wheels   Q from {sm['min_wheel_load_N'] / 1e3:.1f} to {sm['max_wheel_load_N'] / 1e3:.1f} kN; max Y/Q "
           f"{sm['max_YQ']:.3f} (Nadal limit {sm['nadal_limit']:.2f}), max 2 m mean {sm['max_YQ_2m_mean']:.3f} (0.8)")
+    print_safety(sm["safety"])
     print(f"wrote {out / 'bridge.csv'}, vehicle*.csv, {f1}, {f2}, {out / 'summary.json'}")
     return 0
 
@@ -123,6 +125,7 @@ def cmd_track(args: argparse.Namespace) -> int:
                    method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv, progress=args.progress)
     a = truck_centre_offset(vsv)
     sm = track_summary(r, args.settle, a)
+    sm["safety"] = wheel_safety(r.vehicles, vsv)
     sm.update(speed_kmh=args.speed, duration_s=args.duration, H_s=args.H, method=args.method,
               track=(args.profile or f"{args.track} disturbance, seed {args.seed}"),
               sperling_note="weighting B(f) of docs/references.md, marked 'verify' there")
@@ -138,6 +141,7 @@ def cmd_track(args: argparse.Namespace) -> int:
         print(f"vehicle {v['vehicle']:2d}  Sperling Wz lateral {v['Wz_lateral']:.2f}, vertical {v['Wz_vertical']:.2f}"
               f"  (max body acceleration lateral {v['max_abs_body_lateral_acc']:.3f}, vertical "
               f"{v['max_abs_body_vertical_acc']:.3f} m/s²)  max Y/Q {v['max_YQ']:.3f}")
+    print_safety(sm["safety"])
     print(f"wrote vehicle*.csv, {fig}, {out / 'summary.json'}")
     return 0
 

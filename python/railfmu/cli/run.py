@@ -6,11 +6,12 @@ import argparse
 import json
 from pathlib import Path
 
+from ..analyses.assessment import wheel_safety
 from ..analyses.metrics import summarize
 from ..core.results import write_csv
 from ..core.simulate import simulate
 from ..plots import time_histories
-from .common import parse_set
+from .common import parse_set, print_safety
 
 
 def cmd_run(args: argparse.Namespace) -> int:
@@ -21,12 +22,15 @@ def cmd_run(args: argparse.Namespace) -> int:
     csv = write_csv(res, out / "outputs.csv")
     fig = time_histories(res, out / "time_histories.png", title=f"{args.speed:g} km/h")
     s = summarize(res)
-    (out / "summary.json").write_text(json.dumps(dict(speed_kmh=args.speed, duration_s=args.duration, **s), indent=2))
+    safety = wheel_safety([res], parse_set(args.set))
+    (out / "summary.json").write_text(json.dumps(dict(speed_kmh=args.speed, duration_s=args.duration, **s,
+                                                      safety=safety), indent=2))
     print(f"speed                      {args.speed:g} km/h, {args.duration:g} s simulated")
     print(f"max |q1|                   {s['max_abs_q1'] * 1e3:.3f} mm (whole run)")
     print(f"max |q1|, rms q1           {s['max_abs_q1_window'] * 1e3:.3f} mm, {s['rms_q1_window'] * 1e3:.3f} mm (last {s['window_s']:g} s)")
     print(f"flange contact             {'yes' if s['flange_contact'] else 'no'}")
     print(f"dominant snaking frequency {s['frequency_hz']:.3f} Hz (q1, last {s['window_s']:g} s)")
+    print_safety(safety)
     print(f"wrote {csv}, {fig}, {out / 'summary.json'}")
     return 0
 

@@ -83,7 +83,8 @@ def track_name(k: int) -> str:
 #: outputs recorded by default
 VEHICLE_RECORD = ([f"q[{i}]" for i in range(1, 24)] + [f"qdd[{i}]" for i in (19, 20, 21, 22, 23)]
                   + [f"wheelset[{j}].{s}" for j in WHEELSETS
-                     for s in ("x", "P_1", "P_2", "P_h1", "P_h2", "F_y1", "F_y2", "railFy", "railFz")])
+                     for s in ("x", "P_1", "P_2", "P_h1", "P_h2", "F_y1", "F_y2", "railFy", "railFz")]
+                  + ["minWheelLoad", "maxFlangeForce"])
 #: the bridge's midspan outputs (deflections and accelerations, both directions)
 BRIDGE_RECORD = ["midspan.z", "midspan.az", "midspan.y", "midspan.ay"]
 TRACK_RECORD = [f"wheelset[{j}].rail.{c}" for j in WHEELSETS for c in RAIL]
