@@ -9,6 +9,7 @@ penetration, for which the closed forms are elementary.
 """
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -16,9 +17,11 @@ import pytest
 
 import fmi2_ctypes as F
 from railfmu import simulate
-from railfmu.analyses.assessment import y_over_q
+from railfmu.analyses.assessment import (flange_force_bound, nadal_limit, static_wheel_load, wheel_safety,
+                                         y_over_q)
+from railfmu.cli import main
 from railfmu.core.errors import FMUNotBuiltError
-from railfmu.core.fmu import fmu_path
+from railfmu.core.fmu import fmu_path, start_values
 
 WHEELS = [(j, i) for j in range(1, 5) for i in (1, 2)]
 
@@ -232,3 +235,74 @@ def test_a_lifting_wheel_and_an_overstressed_flange_are_logged_as_warnings(fmu):
     assert any("lifts" in m and "wheelset 1" in m for m in lift.messages("logStatusWarning"))
     for x in (s, off, soft, lift):
         x.free()
+
+
+# ---- the warnings and the safety numbers on the Python side ----------------------------------
+
+def record(n: int = 200, **columns: np.ndarray) -> np.ndarray:
+    """A vehicle record of n samples every 1 ms: static wheel loads of 68 kN, no lateral force,
+    with the given columns replaced."""
+    names = ["time"] + [f"wheelset[{j}].{s}" for j in range(1, 5) for s in ("P_1", "P_2", "P_h1", "P_h2", "F_y1", "F_y2")]
+    rec = np.zeros(n, dtype=[(c, "f8") for c in names])
+    rec["time"] = np.arange(n) * 1e-3
+    for j in range(1, 5):
+        rec[f"wheelset[{j}].P_1"] = rec[f"wheelset[{j}].P_2"] = 68e3
+    for k, x in columns.items():
+        rec[k] = x
+    return rec
+
+
+def test_wheel_safety_states_y_over_q_nadal_and_unloading_and_warns_beyond_the_model():
+    """Constructed records: a quiet one gives no warning; a wheel load below 0 warns that a
+    wheel lifts (dQ/Q0 > 1); a flange force beyond tau_max c_0 h_0 warns about the flange and,
+    on a rigid rail, names k_r; Y/Q above Nadal's limit warns too. Q0 is eq. (15) from the
+    model description's start values."""
+    p = start_values(fmu_path("RailVehicle"))
+    Q0 = 0.5 * (0.25 * p["M_b"] + 0.5 * p["M_f"] + p["M_w"]) * p["g"]
+    assert static_wheel_load(p) == pytest.approx(Q0) and Q0 == pytest.approx(68057, abs=1)
+    bound = flange_force_bound(p)
+    assert bound == pytest.approx(300e6 * math.sqrt((2 * p["r"] + p["a_0"]) * p["a_0"]) * p["h_0"])
+
+    quiet = wheel_safety([record()])
+    assert quiet["warnings"] == [] and quiet["max_YQ"] == 0.0
+    assert quiet["nadal_limit"] == pytest.approx(nadal_limit(70.0, 0.36))
+    assert quiet["max_unloading_ratio"] == pytest.approx((Q0 - 68e3) / Q0)
+
+    Q = np.full(200, 68e3)
+    Q[120:125] = -40e3
+    lifted = wheel_safety([record(**{"wheelset[3].P_2": Q})])
+    assert lifted["min_wheel_load_N"] == -40e3 and lifted["max_unloading_ratio"] > 1.0
+    assert any("lifts" in w and "wheel 2 of wheelset 3" in w for w in lifted["warnings"])
+
+    Ph = np.zeros(200)
+    Ph[50:60] = 1.5 * bound
+    hard = wheel_safety([record(**{"wheelset[1].P_h1": Ph})])
+    assert hard["max_flange_force_N"] == pytest.approx(1.5 * bound)
+    assert any("tau_max" in w and "k_r" in w for w in hard["warnings"])
+    assert any("Nadal" in w for w in hard["warnings"])            # Y/Q = 1.5 bound / 68 kN
+    softer = wheel_safety([record(**{"wheelset[1].P_h1": Ph * 0.5})], {"tau_max": 0.0})
+    assert not any("tau_max" in w for w in softer["warnings"])
+
+    # the FMU's own extreme between samples counts (minWheelLoad, every internal step)
+    rec = record()
+    rec2 = np.zeros(len(rec), dtype=rec.dtype.descr + [("minWheelLoad", "f8")])
+    for c in rec.dtype.names:
+        rec2[c] = rec[c]
+    rec2["minWheelLoad"] = -1e3
+    assert any("between two recorded samples" in w for w in wheel_safety([rec2])["warnings"])
+
+
+def test_run_prints_the_safety_line_and_warns_on_a_rigid_rail_not_on_a_compliant_one(tmp_path, capsys):
+    """`run` with flange impacts: one line holds Y/Q, Nadal's limit and dQ/Q0; on the rigid rail
+    the flange and Nadal warnings reach stderr as `warning:` lines and summary.json; with
+    k_r = 5e7 N/m neither does."""
+    for name, extra, warned in (("rigid", [], True), ("soft", ["--set", "k_r=5e7"], False)):
+        out = tmp_path / name
+        rc = main(["run", "--duration", "3", "--out", str(out), "--set", "qd_start[1]=0.3"] + extra)
+        assert rc == 0
+        cap = capsys.readouterr()
+        line = [x for x in cap.out.splitlines() if x.startswith("safety")]
+        assert len(line) == 1 and "Nadal limit 1.20" in line[0] and "dQ/Q0" in line[0]
+        s = json.loads((out / "summary.json").read_text())["safety"]
+        assert ("warning: flange force" in cap.err) == warned and bool(s["warnings"]) == warned
+        assert (s["max_flange_force_N"] > 1e6) == warned

@@ -103,8 +103,8 @@ def cmd_bridge(args: argparse.Namespace) -> int:
     print(f"midspan  max deflection {sm['max_deflection_m'] * 1e3:.3f} mm, max |acceleration| "
           f"{sm['max_deck_acceleration_ms2']:.3f} m/s² (ballasted-deck limit {DECK_LIMIT_BALLASTED} m/s²: "
           f"{'exceeded' if sm['max_deck_acceleration_ms2'] > DECK_LIMIT_BALLASTED else 'met'})")
-    print(f"wheels   Q from {sm['min_wheel_load_N'] / 1e3:.1f} to {sm['max_wheel_load_N'] / 1e3:.1f} kN; max Y/Q "
-          f"{sm['max_YQ']:.3f} (Nadal limit {sm['nadal_limit']:.2f}), max 2 m mean {sm['max_YQ_2m_mean']:.3f} (0.8)")
+    print(f"wheels   Q from {sm['min_wheel_load_N'] / 1e3:.1f} to {sm['max_wheel_load_N'] / 1e3:.1f} kN; max 2 m mean "
+          f"of Y/Q {sm['max_YQ_2m_mean']:.3f} (0.8)")
     print_safety(sm["safety"])
     print(f"wrote {out / 'bridge.csv'}, vehicle*.csv, {f1}, {f2}, {out / 'summary.json'}")
     return 0
