@@ -807,7 +807,8 @@
          before the next fmi2DoStep (direct feedthrough). The wheel-rail outputs of wheelset j depend
          on its own rail inputs (indices 93-96 for j = 1, +4 per wheelset: rail.y, rail.z, rail.vy,
          rail.vz; 232 for j = 1, +1 per wheelset: rail.az): P_1, P_2, railFz on z, vz, az; P_h1, P_h2
-         on y; F_x1, F_x2, F_y1, F_y2, railFy on all five (the wheel loads set the friction). q, qd,
+         on y, as do rail.uy_1, rail.uy_2 (an undamped compliant rail follows the flange at once);
+         F_x1, F_x2, F_y1, F_y2, railFy on all five (the wheel loads set the friction). q, qd,
          qdd, the wheelset positions and the iteration counters are the stepper's state and depend
          on none. tests/test_dependencies.py checks this against the FMU. -->
     <Outputs>
