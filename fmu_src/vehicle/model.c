@@ -35,13 +35,13 @@ static void rail_and_safety(fmu_instance *in, double h, double t)
     if (d->p.k_r > 0.0 && h > 0.0) rv_rail_lat_step(&d->m, &d->p, d->s.q, d->rail, h, d->lat);
     rv_wheel_safety(&d->m, &d->p, d->s.q, d->s.qd, d->rail, d->lat, P, Ph);
     const double tau_max = in->s.val[VR_tau_max];
+    const double bound = tau_max > 0.0 ? tau_max * d->m.A_f : INFINITY; /* P_h at tau_max */
     for (int j = 0; j < RV_NW; j++)
         for (int i = 0; i < 2; i++) {
             if (P[j][i] < d->min_P) d->min_P = P[j][i];
             if (Ph[j][i] > d->max_Ph) d->max_Ph = Ph[j][i];
-            const int lifted = P[j][i] < 0.0;
-            const double tau = Ph[j][i] / d->m.A_f;
-            const int over = tau_max > 0.0 && tau > tau_max;
+            const int lifted = P[j][i] < 0.0, over = Ph[j][i] > bound;
+            if (lifted == d->lifted[j][i] && over == d->overstressed[j][i]) continue;
             if (lifted != d->lifted[j][i]) {
                 if (lifted)
                     fmu_log(in, fmi2Warning, FMU_LOG_WARNING,
@@ -57,8 +57,8 @@ static void rail_and_safety(fmu_instance *in, double h, double t)
                     fmu_log(in, fmi2Warning, FMU_LOG_WARNING,
                             "t = %.6f s: flange force P_h%d = %.0f N of wheelset %d: shear stress P_h/(c_0 h_0) = %.0f MPa "
                             "> tau_max = %.0f MPa, beyond the linear elastic flange of eq. 7 (a lateral rail "
-                            "stiffness k_r in series softens the impact)", t, i + 1, Ph[j][i], j + 1, tau * 1e-6,
-                            tau_max * 1e-6);
+                            "stiffness k_r in series softens the impact)", t, i + 1, Ph[j][i], j + 1,
+                            Ph[j][i] / d->m.A_f * 1e-6, tau_max * 1e-6);
                 else
                     fmu_log(in, fmi2OK, FMU_LOG_EVENTS, "t = %.6f s: flange shear stress of wheel %d of wheelset %d "
                             "below tau_max again", t, i + 1, j + 1);

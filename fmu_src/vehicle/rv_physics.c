@@ -221,11 +221,9 @@ static void flange_forces(const rv_model *m, const rv_params *p, const rv_rail_l
 /* Wheel loads P_1, P_2 of wheelset j, eq. (16) with its lever rule, less half the inertia of the
  * wheelset riding on the rail (its centre is midway between its wheels). */
 static void wheel_loads(const rv_model *m, const rv_params *p, int j, const double q[N], const double qd[N],
-                        const rv_rail *rl, double P[2])
+                        const rv_rail *rl, const double lever[2], double P[2])
 {
     const double k1 = p->k_1v, c1 = p->c_1v, Gs = m->G_s;
-    double lever[2];
-    lever_weights(p->b, p->e, lever);
     const double wa = lever[0], wb = lever[1];
     const double R1 = k1 * (sparse_dot(&m->Ap_vert[2 * j], q) - rl->z) + c1 * (sparse_dot(&m->Ap_vert[2 * j], qd) - rl->vz);
     const double R2 = k1 * (sparse_dot(&m->Ap_vert[2 * j + 1], q) - rl->z) + c1 * (sparse_dot(&m->Ap_vert[2 * j + 1], qd) - rl->vz);
@@ -278,8 +276,9 @@ void rv_wheel_rail(const rv_model *m, const rv_params *p, const double q[N], con
         F[2 * j] = Ph2 - Ph1 - mv * P * vy;                               /* eq. (18) */
         F[2 * j + 1] = -mv * P * vx * b;
         if (out) { /* the individual wheels, eq. (16) with its lever rule */
-            double Pw[2];
-            wheel_loads(m, p, j, q, qd, rl, Pw);
+            double Pw[2], lever[2];
+            lever_weights(b, p->e, lever);
+            wheel_loads(m, p, j, q, qd, rl, lever, Pw);
             rv_contact *c = &out[j];
             c->P_1 = Pw[0];
             c->P_2 = Pw[1];
@@ -327,9 +326,11 @@ void rv_rail_lat_start(const rv_model *m, const rv_params *p, const double q[N],
 void rv_wheel_safety(const rv_model *m, const rv_params *p, const double q[N], const double qd[N],
                      const rv_rail rail[RV_NW], const rv_rail_lat lat[RV_NW], double P[RV_NW][2], double Ph[RV_NW][2])
 {
+    double lever[2];
+    lever_weights(p->b, p->e, lever);
     for (int j = 0; j < RV_NW; j++) {
         double w[2];
-        wheel_loads(m, p, j, q, qd, &rail[j], P[j]);
+        wheel_loads(m, p, j, q, qd, &rail[j], lever, P[j]);
         flange_forces(m, p, lat ? &lat[j] : NULL, 0.0, q[2 * j] - rail[j].y, Ph[j], w);
     }
 }
