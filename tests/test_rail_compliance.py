@@ -306,3 +306,39 @@ def test_run_prints_the_safety_line_and_warns_on_a_rigid_rail_not_on_a_compliant
         s = json.loads((out / "summary.json").read_text())["safety"]
         assert ("warning: flange force" in cap.err) == warned and bool(s["warnings"]) == warned
         assert (s["max_flange_force_N"] > 1e6) == warned
+
+
+def test_flange_force_derivative_on_a_compliant_rail(fmu):
+    """fmi2GetRealOutputDerivatives of P_h1 through the series element. c_r = 0: k_s times the
+    penetration rate (wheelset moving, rail input moving with its derivative set). c_r > 0, the
+    held penetration of the relaxation test: the closed form's derivative
+    -(k0 - k_s) delta / tau exp(-t / tau)."""
+    k0, d, k_r = k0_of(fmu), float(fmu.by_name["d"].start), 5e7
+    ks = k0 * k_r / (k0 + k_r)
+    vr = lambda names: [fmu.by_name[n].vr for n in names]
+    s = fmu.instantiate()
+    assert s.init({"v": 250 / 3.6, "q_start[1]": 0.018, "k_r": k_r}) == F.OK
+    der_y = 0.07
+    assert s.set_input_derivatives(vr(["wheelset[1].rail.y"]), [der_y]) == F.OK
+    seen = 0
+    for k in range(40):
+        st, (dP,) = s.get_output_derivatives(vr(["wheelset[1].P_h1"]))
+        assert st == F.OK
+        want = ks * (s.get("qd[1]") - der_y) if s.get("wheelset[1].P_h1") > 0 else 0.0
+        assert dP == pytest.approx(want, rel=1e-12, abs=1e-6)
+        seen += s.get("wheelset[1].P_h1") > 0
+        assert s.do_step(1e-4 * k, 1e-4) == F.OK
+    assert seen > 5
+    s.free()
+
+    tau, delta = 1e-2, 1e-3
+    s = held(fmu, delta, 1, {"k_r": k_r, "c_r": tau * (k0 + k_r)})
+    t = 0.0
+    for _ in range(30):
+        pen = s.get("q[1]") - d
+        st, (dP,) = s.get_output_derivatives(vr(["wheelset[1].P_h1"]))
+        assert st == F.OK
+        assert dP == pytest.approx(-(k0 - ks) * pen / tau * math.exp(-t / tau), rel=1e-3, abs=1e-4 * k0 * delta / tau)
+        assert s.do_step(t, 1e-3) == F.OK
+        t += 1e-3
+    s.free()
