@@ -17,8 +17,8 @@ import pytest
 
 import fmi2_ctypes as F
 from railfmu import simulate
-from railfmu.analyses.assessment import (flange_force_bound, nadal_limit, static_wheel_load, wheel_safety,
-                                         y_over_q)
+from railfmu.analyses.assessment import (curve_safety, flange_force_bound, nadal_limit, static_wheel_load,
+                                         wheel_safety, y_over_q)
 from railfmu.cli import main
 from railfmu.core.errors import FMUNotBuiltError
 from railfmu.core.fmu import fmu_path, start_values
@@ -342,3 +342,24 @@ def test_flange_force_derivative_on_a_compliant_rail(fmu):
         assert s.do_step(t, 1e-3) == F.OK
         t += 1e-3
     s.free()
+
+
+def test_curve_safety_names_the_speeds_of_each_warning():
+    """A constructed resonance curve: a lifting wheel at one speed, a flange beyond the bound and
+    Y/Q beyond Nadal at another; each warning names exactly its speeds, the worst values are
+    the curve's."""
+    p = start_values(fmu_path("RailVehicle"))
+    bound = flange_force_bound(p)
+    curve = np.array([(200.0, 0.5, 1e-3, 0.10, 0.05, 64e3, 0.0), (250.0, 0.6, 1e-3, 20.0, 0.07, 63e3, 1.5 * bound),
+                      (300.0, 0.7, 1e-3, 0.30, 1.60, -40e3, 5e4)],
+                     dtype=[(n, float) for n in ("speed_kmh", "peak_acceleration", "peak_deflection", "max_YQ",
+                                                 "max_unloading_ratio", "min_wheel_load", "max_flange_force")])
+    s = curve_safety(curve)
+    assert s["max_YQ"] == 20.0 and s["max_YQ_speed_kmh"] == 250.0
+    assert s["min_wheel_load_N"] == -40e3 and s["min_wheel_load_speed_kmh"] == 300.0
+    lifts = [w for w in s["warnings"] if "lifts" in w]
+    flange = [w for w in s["warnings"] if "tau_max" in w]
+    nadal = [w for w in s["warnings"] if "Nadal" in w]
+    assert len(lifts) == len(flange) == len(nadal) == 1 and len(s["warnings"]) == 3
+    assert "300 km/h" in lifts[0] and "250" not in lifts[0]
+    assert "at 250 km/h:" in flange[0] and "300 km/h" not in flange[0] and "at 250 km/h" in nadal[0]

@@ -249,3 +249,37 @@ def safety_line(s: Mapping) -> str:
             f"{s['max_unloading_ratio']:.2f} (limit {s['unloading_limit']:g}; Q min {s['min_wheel_load_N'] / 1e3:.1f} kN, "
             f"Q0 {s['static_wheel_load_N'] / 1e3:.1f} kN), max flange force {s['max_flange_force_N'] / 1e3:.1f} kN "
             f"({rail})")
+
+
+def curve_safety(curve: np.ndarray, overrides: Mapping[str, float] | None = None, flange_angle: float = 70.0,
+                 flange_mu: float = 0.36) -> dict:
+    """wheel_safety over a speed curve (railfmu.analyses.bridge.resonance_curve: columns
+    speed_kmh, max_YQ, max_unloading_ratio, min_wheel_load N, max_flange_force N): the worst of
+    each and the speeds (km/h) they occur at, with the same warnings, each naming its speeds."""
+    p = start_values(fmu_path("RailVehicle"))
+    p.update(overrides or {})
+    Q0, bound, nadal = static_wheel_load(p), flange_force_bound(p), nadal_limit(flange_angle, flange_mu)
+    v = curve["speed_kmh"]
+    at = lambda mask: ", ".join(f"{x:g}" for x in v[mask]) + " km/h"
+    k_yq, k_q, k_ph = (int(np.nanargmax(curve["max_YQ"])), int(np.argmin(curve["min_wheel_load"])),
+                       int(np.argmax(curve["max_flange_force"])))
+    warn = []
+    if np.any(curve["min_wheel_load"] < 0):
+        warn.append(f"a wheel lifts (Q < 0) at {at(curve['min_wheel_load'] < 0)}, down to "
+                    f"{curve['min_wheel_load'][k_q] / 1e3:.1f} kN: outside the paper's model, which assumes a wheel "
+                    "never leaves the rail")
+    if np.any(curve["max_flange_force"] > bound):
+        warn.append(f"flange shear stress beyond tau_max = {p['tau_max'] / 1e6:.0f} MPa (flange force above "
+                    f"{bound / 1e3:.0f} kN) at {at(curve['max_flange_force'] > bound)}: beyond the linear elastic "
+                    "flange of eq. 7")
+    if np.any(curve["max_YQ"] > nadal):
+        warn.append(f"Y/Q above Nadal's limit {nadal:.2f} at {at(curve['max_YQ'] > nadal)}")
+    ok = curve["min_wheel_load"] >= 0
+    if np.any(ok & (curve["max_unloading_ratio"] > UNLOADING_LIMIT)):
+        warn.append(f"wheel-unloading ratio dQ/Q0 above {UNLOADING_LIMIT} at "
+                    f"{at(ok & (curve['max_unloading_ratio'] > UNLOADING_LIMIT))}")
+    return dict(max_YQ=float(curve["max_YQ"][k_yq]), max_YQ_speed_kmh=float(v[k_yq]), nadal_limit=nadal,
+                min_wheel_load_N=float(curve["min_wheel_load"][k_q]), static_wheel_load_N=Q0,
+                max_unloading_ratio=float(curve["max_unloading_ratio"][k_q]), unloading_limit=UNLOADING_LIMIT,
+                min_wheel_load_speed_kmh=float(v[k_q]), max_flange_force_N=float(curve["max_flange_force"][k_ph]),
+                flange_force_bound_N=bound, rail=dict(k_r=p["k_r"], c_r=p["c_r"]), warnings=warn)

@@ -13,7 +13,7 @@ from ..core.fmu import WHEELSETS
 from ..core.units import KMH
 from ..cosim.trains import BRIDGE_RECORD, CosimResult, cosimulate, start_values_of
 from .assessment import (DECK_LIMIT_BALLASTED, YQ_ACCEPTANCE, bridge_frequencies, deck_acceleration, nadal_limit,
-                         sliding_mean, y_over_q)
+                         sliding_mean, wheel_safety, y_over_q)
 
 #: the vehicle outputs a bridge summary reads (wheel loads and forces)
 WHEEL_RECORD = ([f"wheelset[{j}].{s}" for j in WHEELSETS for s in ("P_1", "P_2", "P_h1", "P_h2", "F_y1", "F_y2")]
@@ -66,8 +66,10 @@ def resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], duration: floa
                     bridge: Mapping[str, float] | None = None, track_at=None, flange_angle: float = 70.0,
                     flange_mu: float = 0.36, on_speed=None, **cosim_kwargs) -> np.ndarray:
     """Peak deck acceleration (m/s^2, low-passed as EN 1991-2 counts it), peak deflection (m)
-    and largest Y/Q of a crossing at each speed (km/h) of a train of `n_vehicles`: a structured
-    array speed_kmh, peak_acceleration, peak_deflection, max_YQ. track_at(speed m/s) gives each
+    and largest Y/Q of a crossing at each speed (km/h) of a train of `n_vehicles`, with the
+    wheel-unloading ratio, lowest wheel load (N) and largest flange force (N) of
+    assessment.wheel_safety: a structured array speed_kmh, peak_acceleration, peak_deflection,
+    max_YQ, max_unloading_ratio, min_wheel_load, max_flange_force. track_at(speed m/s) gives each
     crossing's track (None: rigid); on_speed(row) is called after each speed; cosim_kwargs go to
     cosimulate (H, method, lead_in, vehicle_start_values)."""
     f_cut = acceleration_cutoff(deck_frequencies(bridge))
@@ -77,8 +79,11 @@ def resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], duration: floa
         r = cosimulate(n_vehicles, float(s), duration, bridge=dict(bridge or {}), track=track,
                        vehicle_record=WHEEL_RECORD, bridge_record=BRIDGE_RECORD, **cosim_kwargs)
         sm = bridge_summary(r, f_cut, flange_angle, flange_mu)
-        rows.append((s, sm["max_deck_acceleration_ms2"], sm["max_deflection_m"], sm["max_YQ"]))
+        sf = wheel_safety(r.vehicles, cosim_kwargs.get("vehicle_start_values"), flange_angle, flange_mu)
+        rows.append((s, sm["max_deck_acceleration_ms2"], sm["max_deflection_m"], sm["max_YQ"],
+                     sf["max_unloading_ratio"], sf["min_wheel_load_N"], sf["max_flange_force_N"]))
         if on_speed is not None:
             on_speed(rows[-1])
     return np.array(rows, dtype=[("speed_kmh", float), ("peak_acceleration", float), ("peak_deflection", float),
-                                 ("max_YQ", float)])
+                                 ("max_YQ", float), ("max_unloading_ratio", float), ("min_wheel_load", float),
+                                 ("max_flange_force", float)])

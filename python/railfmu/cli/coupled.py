@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analyses.assessment import DECK_LIMIT_BALLASTED, resonance_speeds, track_summary, wheel_safety
+from ..analyses.assessment import DECK_LIMIT_BALLASTED, curve_safety, resonance_speeds, track_summary, wheel_safety
 from ..analyses.bridge import acceleration_cutoff, bridge_summary, deck_frequencies, resonance_curve
 from ..core.results import write_csv
 from ..core.units import KMH
@@ -77,12 +77,14 @@ def cmd_bridge(args: argparse.Namespace) -> int:
         summary = dict(n0_hz=float(freqs[0]), speeds_kmh=arr["speed_kmh"].tolist(),
                        peak_acceleration_ms2=arr["peak_acceleration"].tolist(),
                        largest=dict(speed_kmh=float(arr["speed_kmh"][k]), acceleration_ms2=float(arr["peak_acceleration"][k])),
-                       resonance_speeds_kmh={str(i): v * KMH for i, v in rs}, deck_limit_ms2=DECK_LIMIT_BALLASTED)
+                       resonance_speeds_kmh={str(i): v * KMH for i, v in rs}, deck_limit_ms2=DECK_LIMIT_BALLASTED,
+                       safety=curve_safety(arr, vsv, args.flange_angle, args.flange_mu))
         (out / "resonance.json").write_text(json.dumps(summary, indent=2))
         print(f"n0 = {freqs[0]:.3f} Hz; resonance speeds n0*{VEHICLE_SPACING:g} m/i: "
               + ", ".join(f"{v * KMH:.0f} km/h (i={i})" for i, v in rs))
         print(f"largest peak acceleration {summary['largest']['acceleration_ms2']:.3f} m/s² at "
               f"{summary['largest']['speed_kmh']:g} km/h (limit {DECK_LIMIT_BALLASTED} m/s²)")
+        print_safety(summary["safety"])
         print(f"wrote {csv}, {fig}, {out / 'resonance.json'}")
         return 0
     track = _track_arg(args, args.speed / KMH)
