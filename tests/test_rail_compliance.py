@@ -363,3 +363,22 @@ def test_curve_safety_names_the_speeds_of_each_warning():
     assert len(lifts) == len(flange) == len(nadal) == 1 and len(s["warnings"]) == 3
     assert "300 km/h" in lifts[0] and "250" not in lifts[0]
     assert "at 250 km/h:" in flange[0] and "300 km/h" not in flange[0] and "at 250 km/h" in nadal[0]
+
+
+def test_bad_rail_parameters_are_refused_naming_them(fmu):
+    """A negative or non-finite k_r, c_r or tau_max is refused with fmi2Error naming it; k_r and
+    c_r are fixed (refused after initialization), tau_max tunable."""
+    for name, x in (("k_r", -1.0), ("c_r", -5.0), ("k_r", math.inf), ("tau_max", -1.0)):
+        s = fmu.instantiate()
+        assert s.setup() == F.OK and s.enter() == F.OK
+        assert s.set(name, x) == F.ERROR
+        assert name in s.messages()[-1], s.messages()[-1]
+        s.free()
+    s = fmu.instantiate()
+    assert s.init({"k_r": 5e7}) == F.OK
+    assert s.set("k_r", 1e8) == F.ERROR and "fixed" in s.messages()[-1]
+    s.free()
+    s = fmu.instantiate()
+    assert s.init({"k_r": 5e7}) == F.OK
+    assert s.set("tau_max", 1e8) == F.OK                          # tunable: only the warning's bound
+    s.free()
