@@ -382,3 +382,13 @@ def test_bad_rail_parameters_are_refused_naming_them(fmu):
     assert s.init({"k_r": 5e7}) == F.OK
     assert s.set("tau_max", 1e8) == F.OK                          # tunable: only the warning's bound
     s.free()
+
+
+def test_track_warns_of_a_rail_damper_with_held_inputs(tmp_path, capsys):
+    """`track` with c_r > 0 and a communication step longer than h warns (held rail inputs jump at
+    each communication point, and the massless damper meets the jumps with spikes); with H = h,
+    or c_r = 0, it does not."""
+    for extra, warned in ((["--set", "c_r=2e5"], True), (["--set", "c_r=2e5", "--H", "1e-4"], False), ([], False)):
+        assert main(["track", "--duration", "0.3", "--settle", "0.1", "--set", "k_r=5e7", "--out",
+                     str(tmp_path / str(len(extra))), *extra]) == 0
+        assert ("rail damper" in capsys.readouterr().err) == warned

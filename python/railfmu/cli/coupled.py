@@ -7,12 +7,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
 
 from ..analyses.assessment import DECK_LIMIT_BALLASTED, curve_safety, resonance_speeds, track_summary, wheel_safety
 from ..analyses.bridge import acceleration_cutoff, bridge_summary, deck_frequencies, resonance_curve
+from ..core.fmu import model_parameter
 from ..core.results import write_csv
 from ..core.units import KMH
 from ..core.validation import speed_grid
@@ -54,6 +56,16 @@ def _bridge_params(args) -> dict:
     return p
 
 
+def _warn_rail_damper_with_held_inputs(vsv: dict, H: float) -> None:
+    """A rail damper (c_r > 0) meets rail inputs held over H > h with a spurious force spike at
+    each communication point (docs/model.md, "Lateral rail compliance")."""
+    h = model_parameter("h", vsv)
+    if model_parameter("c_r", vsv) > 0 and model_parameter("k_r", vsv) > 0 and H > h * (1 + 1e-9):
+        print(f"warning: c_r > 0 with --H {H:g} s > h = {h:g} s: the rail inputs are held over each communication "
+              "step, and the rail damper meets their jumps with spurious flange-force spikes; use --H equal to h",
+              file=sys.stderr)
+
+
 def cmd_bridge(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -61,6 +73,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
     freqs = deck_frequencies(bp)
     f_cut = acceleration_cutoff(freqs)
     vsv = parse_set(args.set)
+    _warn_rail_damper_with_held_inputs(vsv, args.H)
     common = dict(H=args.H, method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv)
     if args.speeds:
         speeds = parse_speeds(args.speeds)
@@ -122,6 +135,7 @@ def cmd_track(args: argparse.Namespace) -> int:
     if track is None:
         raise UsageError("--track none without --profile: nothing to run on")
     vsv = parse_set(args.set)
+    _warn_rail_damper_with_held_inputs(vsv, args.H)
     bridge = _bridge_params(args) if args.bridge else None
     r = cosimulate(args.vehicles, args.speed, args.duration, track=track, bridge=bridge, H=args.H,
                    method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv, progress=args.progress)
