@@ -18,10 +18,11 @@ from ..core.validation import positive
 from ..core.units import KMH
 from ..cosim.trains import BRIDGE_RECORD, VEHICLE_SPACING, CosimResult, cosimulate, start_values_of
 from .assessment import (DECK_LIMIT_BALLASTED, YQ_ACCEPTANCE, bridge_frequencies, deck_acceleration, nadal_limit,
-                         resonance_speeds, sliding_mean, y_over_q)
+                         resonance_speeds, sliding_mean, wheel_safety, y_over_q)
 
 #: the vehicle outputs a bridge summary reads (wheel loads and forces)
-WHEEL_RECORD = [f"wheelset[{j}].{s}" for j in WHEELSETS for s in ("P_1", "P_2", "P_h1", "P_h2", "F_y1", "F_y2")]
+WHEEL_RECORD = ([f"wheelset[{j}].{s}" for j in WHEELSETS for s in ("P_1", "P_2", "P_h1", "P_h2", "F_y1", "F_y2")]
+                + ["minWheelLoad", "maxFlangeForce"])
 
 #: EN 1991-2 counts deck accelerations up to max(30 Hz, 1.5 n0, n3) (docs/references.md: verify)
 EN_MIN_CUTOFF_HZ = 30.0
@@ -72,7 +73,8 @@ def bridge_summary(res: CosimResult, f_cut: float | None, flange_angle: float, f
 
 
 #: the fields of a resonance curve's rows
-CURVE_DTYPE = [("speed_kmh", float), ("peak_acceleration", float), ("peak_deflection", float), ("max_YQ", float)]
+CURVE_DTYPE = [("speed_kmh", float), ("peak_acceleration", float), ("peak_deflection", float), ("max_YQ", float),
+               ("max_unloading_ratio", float), ("min_wheel_load", float), ("max_flange_force", float)]
 
 
 def resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], duration: float | None = None, *,
@@ -80,11 +82,13 @@ def resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], duration: floa
                     flange_mu: float = 0.36, on_speed=None, csv: Path | str | None = None,
                     **cosim_kwargs) -> np.ndarray:
     """Peak deck acceleration (m/s^2, low-passed as EN 1991-2 counts it), peak deflection (m)
-    and largest Y/Q of a crossing at each speed (km/h) of a train of `n_vehicles`: a structured
-    array speed_kmh, peak_acceleration, peak_deflection, max_YQ. track_at(speed m/s) gives each
-    crossing's track (None: rigid); on_speed(row) is called after each speed; with `csv`, each
-    row is also appended to that file as soon as its speed is done (header: the field names, SI),
-    so that a failure or an interruption keeps the speeds finished; cosim_kwargs go to
+    and largest Y/Q of a crossing at each speed (km/h) of a train of `n_vehicles`, with the
+    wheel-unloading ratio, lowest wheel load (N) and largest flange force (N) of
+    assessment.wheel_safety: a structured array speed_kmh, peak_acceleration, peak_deflection,
+    max_YQ, max_unloading_ratio, min_wheel_load, max_flange_force (CURVE_DTYPE). track_at(speed
+    m/s) gives each crossing's track (None: rigid); on_speed(row) is called after each speed; with
+    `csv`, each row is also appended to that file as soon as its speed is done (header: the field
+    names, SI), so that a failure or an interruption keeps the speeds finished; cosim_kwargs go to
     cosimulate (H, method, lead_in, vehicle_start_values)."""
     crossing = crossing_peaks(n_vehicles, duration, bridge=bridge, track_at=track_at, flange_angle=flange_angle,
                               flange_mu=flange_mu, **cosim_kwargs)
@@ -105,8 +109,8 @@ def crossing_peaks(n_vehicles: int, duration: float | None = None, *, bridge: Ma
                    track_at=None, flange_angle: float = 70.0, flange_mu: float = 0.36,
                    **cosim_kwargs) -> Callable[[float], tuple]:
     """A function of the speed (km/h) that runs one crossing and returns its row of a resonance
-    curve (speed_kmh, peak_acceleration m/s^2, peak_deflection m, max_YQ); arguments as
-    resonance_curve."""
+    curve (speed_kmh, peak_acceleration m/s^2, peak_deflection m, max_YQ, max_unloading_ratio,
+    min_wheel_load N, max_flange_force N); arguments as resonance_curve."""
     f_cut = acceleration_cutoff(deck_frequencies(bridge))
 
     def crossing(speed_kmh: float) -> tuple:
@@ -114,7 +118,9 @@ def crossing_peaks(n_vehicles: int, duration: float | None = None, *, bridge: Ma
         r = cosimulate(n_vehicles, speed_kmh, duration, bridge=dict(bridge or {}), track=track,
                        vehicle_record=WHEEL_RECORD, bridge_record=BRIDGE_RECORD, **cosim_kwargs)
         sm = bridge_summary(r, f_cut, flange_angle, flange_mu)
-        return (speed_kmh, sm["max_deck_acceleration_ms2"], sm["max_deflection_m"], sm["max_YQ"])
+        sf = wheel_safety(r.vehicles, cosim_kwargs.get("vehicle_start_values"), flange_angle, flange_mu)
+        return (speed_kmh, sm["max_deck_acceleration_ms2"], sm["max_deflection_m"], sm["max_YQ"],
+                sf["max_unloading_ratio"], sf["min_wheel_load_N"], sf["max_flange_force_N"])
     return crossing
 
 

@@ -27,12 +27,35 @@ HISTORY = ("q[1]", "q[2]", "q[19]", "q[23]")
 class StreamedRun:
     """What run_to_csv hands back: the CSV and its units file, the summary (units in the key
     names: m, Hz, s), the thinned history (structured array, 'time' in s and the HISTORY outputs
-    in SI units) and the number of samples written."""
+    in SI units), the number of samples written, and the safety record: the rows of the run where
+    a wheel's Q, Y/Q or flange force is extreme, plus its first and last rows, from which
+    assessment.wheel_safety gives what it gives for the whole run (None when the outputs
+    written leave out a wheel's P_, P_h or F_y)."""
     csv: Path
     units: Path
     summary: dict
     history: np.ndarray
     samples: int
+    safety_record: np.ndarray | None = None
+
+
+def _extreme_rows(block: np.ndarray, col: Mapping[str, int]) -> list[int]:
+    """The rows of a block (time in column 0, outputs at `col`) where some wheel's Q is lowest,
+    its Y/Q (with Q > 0) or flange force P_h highest, and the last row: assessment.wheel_safety of
+    these rows of every block gives what it gives for the whole run, without keeping the run."""
+    rows = {len(block) - 1}
+    for j in WHEELSETS:
+        for i in (1, 2):
+            w = f"wheelset[{j}]"
+            Q, Ph, Fy = (block[:, col[f"{w}.{n}{i}"]] for n in ("P_", "P_h", "F_y"))
+            rows.add(int(np.argmin(Q)))
+            rows.add(int(np.argmax(Ph)))
+            loaded = Q > 0
+            if np.any(loaded):
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    r = (Ph + Fy if i == 1 else Ph - Fy) / Q   # as assessment.y_over_q
+                rows.add(int(np.argmax(np.where(loaded, r, -np.inf))))
+    return sorted(rows)
 
 
 def units_path(csv: Path | str) -> Path:
@@ -76,6 +99,10 @@ def run_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float = 60.
     flange_cols = [col[f"wheelset[{j}].P_h{s}"] for j in WHEELSETS for s in (1, 2)
                    if f"wheelset[{j}].P_h{s}" in col]
     hist_cols = [0] + [col[n] for n in HISTORY]
+    # the wheel-rail safety figures need every wheel's P_, P_h and F_y (the default: every output)
+    safety_names = [f"wheelset[{j}].{n}{i}" for j in WHEELSETS for i in (1, 2) for n in ("P_", "P_h", "F_y")]
+    keeps_safety = all(n in col for n in safety_names)
+    extremes: list[np.ndarray] = []
     tail: list[np.ndarray] = []
     hist: list[np.ndarray] = []
     max_q1, flange, written = 0.0, False, 0
@@ -98,6 +125,9 @@ def run_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float = 60.
                 written += len(block)
                 max_q1 = max(max_q1, float(np.max(np.abs(block[:, col["q[1]"]]))))
                 flange = flange or bool(flange_cols and np.any(block[:, flange_cols] > 0))
+                if keeps_safety:
+                    extremes.append(block[[0] if not extremes else []])   # the run's first row
+                    extremes.append(block[_extreme_rows(block, col)])
                 tail.append(block)
                 t_end = block[-1, 0]
                 while len(tail) > 1 and tail[1][0, 0] <= t_end - window:
@@ -114,7 +144,9 @@ def run_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float = 60.
                    flange_contact_window=s["flange_contact_window"], frequency_hz=s["frequency_hz"],
                    window_s=s["window_s"])
     history = _structured(np.vstack(hist), list(HISTORY))
-    return StreamedRun(csv=path, units=units, summary=summary, history=history, samples=written)
+    safety = _structured(np.vstack(extremes), names) if keeps_safety else None
+    return StreamedRun(csv=path, units=units, summary=summary, history=history, samples=written,
+                       safety_record=safety)
 
 
 def _structured(data: np.ndarray, names: Sequence[str]) -> np.ndarray:

@@ -11,8 +11,9 @@ import sys
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Iterator, Sequence
+from typing import Iterator, Mapping, Sequence
 
+from ..analyses.assessment import safety_line
 from ..core.validation import MAX_SPEED_KMH, speed_grid
 
 #: the exit codes of every command, as --help states them
@@ -91,6 +92,12 @@ def set_text(values: dict) -> str:
 #: the --set names that a command sets with its own option
 SPEED_IS_AN_OPTION = {"v": "the speed is given with --speed, in km/h",
                       "speed_kmh": "the speed is given with --speed, in km/h"}
+def print_safety(s: Mapping) -> None:
+    """Y/Q, Nadal's limit and the wheel unloading on one line (a wheel_safety result), then each
+    of its warnings as a `warning:` line on stderr."""
+    print(f"safety   {safety_line(s)}")
+    for w in s["warnings"]:
+        print(f"warning: {w}", file=sys.stderr)
 
 
 def positive(kind):

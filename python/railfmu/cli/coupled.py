@@ -7,10 +7,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 
 
-from ..analyses.assessment import DECK_LIMIT_SOURCE, DECK_LIMITS, track_summary
+from ..analyses.assessment import DECK_LIMIT_SOURCE, DECK_LIMITS, curve_safety, track_summary, wheel_safety
 from ..analyses.bridge import CURVE_DTYPE, acceleration_cutoff, bridge_summary, deck_frequencies, refined_resonance_curve
+from ..core.fmu import model_parameter
 from ..core.results import CSV_FORMAT, write_csv
 from ..core.units import KMH
 from ..cosim.components import ProfileComponent
@@ -18,7 +20,8 @@ from ..cosim.ssp import write_ssp
 from ..cosim.trains import VEHICLE_SPACING, TrackSpec, cosimulate, truck_centre_offset, vehicle_name
 from ..plots import plot_bridge, plot_resonance, plot_track, plot_wheels
 from .common import (SPEED_IS_AN_OPTION, UsageError, add_progress, add_seeds, add_speed_range, non_negative,
-                     one_seed, output_dir, output_file, parse_set, progress_on, set_text, speed_kmh, speed_range)
+                     one_seed, output_dir, output_file, parse_set, print_safety, progress_on, set_text, speed_kmh,
+                     speed_range)
 
 #: bridge span of the coupled commands, m
 DEFAULT_SPAN = 25.0
@@ -53,6 +56,16 @@ def _bridge_params(args) -> dict:
     return p
 
 
+def _warn_rail_damper_with_held_inputs(vsv: dict, H: float) -> None:
+    """A rail damper (c_r > 0) meets rail inputs held over H > h with a spurious force spike at
+    each communication point (docs/model.md, "Lateral rail compliance")."""
+    h = model_parameter("h", vsv)
+    if model_parameter("c_r", vsv) > 0 and model_parameter("k_r", vsv) > 0 and H > h * (1 + 1e-9):
+        print(f"warning: c_r > 0 with --H {H:g} s > h = {h:g} s: the rail inputs are held over each communication "
+              "step, and the rail damper meets their jumps with spurious flange-force spikes; use --H equal to h",
+              file=sys.stderr)
+
+
 def cmd_bridge(args: argparse.Namespace) -> int:
     speeds = speed_range(args)
     if speeds is not None and args.speed is not None:
@@ -66,6 +79,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
     vsv = _vehicle_params(args)
     track_at = (lambda v: _track_arg(args, v))
     track_at(speed / KMH)                    # refuse a bad --track / --profile / --seed before computing
+    _warn_rail_damper_with_held_inputs(vsv, args.H)
     common = dict(H=args.H, method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv)
     settings = dict(set=vsv, set_bridge=bp, H_s=args.H, method=args.method, lead_in_m=args.lead_in,
                     track=args.profile or (f"{args.track} disturbance, seed {one_seed(args) or 1}"
@@ -101,7 +115,8 @@ def cmd_bridge(args: argparse.Namespace) -> int:
                                        bracket_kmh=list(p.bracket_kmh), at_edge=p.at_edge) for p in curve.peaks],
                            largest=dict(speed_kmh=big.speed_kmh, acceleration_ms2=big.peak_acceleration),
                            resonance_speeds_kmh={str(i): v for i, v in curve.resonance_speeds_kmh},
-                           deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE, **settings)
+                           deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE,
+                           safety=curve_safety(arr, vsv, args.flange_angle, args.flange_mu), **settings)
             (out / "resonance.json").write_text(json.dumps(summary, indent=2))
             print(f"n0 = {freqs[0]:.3f} Hz; resonance speeds n0*s/i (s = {VEHICLE_SPACING:g} m): "
                   + ", ".join(f"{v:.0f} km/h (i={i})" for i, v in curve.resonance_speeds_kmh))
@@ -111,11 +126,13 @@ def cmd_bridge(args: argparse.Namespace) -> int:
                       f"(within {p.bracket_kmh[0]:.1f}-{p.bracket_kmh[1]:.1f}){edge}")
             print(f"largest peak acceleration {big.peak_acceleration:.3f} m/s² at {big.speed_kmh:.1f} km/h "
                   f"({args.deck} deck limit {limit:g} m/s², unconfirmed)")
+            print_safety(summary["safety"])
             print(f"wrote {csv}, {fig}, {out / 'resonance.json'}")
             return 0
         r = cosimulate(args.vehicles, speed, args.duration, bridge=bp, track=track_at(speed / KMH), **common,
                        progress=progress_on(args))
         sm = bridge_summary(r, f_cut, args.flange_angle, args.flange_mu)
+        sm["safety"] = wheel_safety(r.vehicles, vsv, args.flange_angle, args.flange_mu)
         sm.update(deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE)
         sm.update(n0_hz=float(freqs[0]), vehicles=args.vehicles, span_m=args.span,
                   acceleration_low_pass_hz=f_cut, duration_s=r.info["duration"], **settings)
@@ -133,8 +150,9 @@ def cmd_bridge(args: argparse.Namespace) -> int:
     print(f"midspan  max deflection {sm['max_deflection_m'] * 1e3:.3f} mm, max |acceleration| "
           f"{sm['max_deck_acceleration_ms2']:.3f} m/s² ({args.deck} deck limit {limit:g} m/s², unconfirmed: "
           f"{'exceeded' if sm['max_deck_acceleration_ms2'] > limit else 'met'})")
-    print(f"wheels   Q from {sm['min_wheel_load_N'] / 1e3:.1f} to {sm['max_wheel_load_N'] / 1e3:.1f} kN; max Y/Q "
-          f"{sm['max_YQ']:.3f} (Nadal limit {sm['nadal_limit']:.2f}), max 2 m mean {sm['max_YQ_2m_mean']:.3f} (0.8)")
+    print(f"wheels   Q from {sm['min_wheel_load_N'] / 1e3:.1f} to {sm['max_wheel_load_N'] / 1e3:.1f} kN; max 2 m mean "
+          f"of Y/Q {sm['max_YQ_2m_mean']:.3f} (0.8)")
+    print_safety(sm["safety"])
     print(f"wrote {out / 'bridge.csv'}, vehicle*.csv, {f1}, {f2}, {out / 'summary.json'}")
     return 0
 
@@ -152,12 +170,14 @@ def cmd_track(args: argparse.Namespace) -> int:
     if track is None:
         raise UsageError("--track none without --profile: nothing to run on")
     vsv = _vehicle_params(args)
+    _warn_rail_damper_with_held_inputs(vsv, args.H)
     bridge = _bridge_params(args) if args.bridge else None
     with output_dir(args.out) as out:
         r = cosimulate(args.vehicles, args.speed, args.duration, track=track, bridge=bridge, H=args.H,
                        method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv, progress=progress_on(args))
         a = truck_centre_offset(vsv)
         sm = track_summary(r, args.settle, a)
+        sm["safety"] = wheel_safety(r.vehicles, vsv)
         sm.update(speed_kmh=args.speed, duration_s=args.duration, H_s=args.H, method=args.method,
                   track=(args.profile or f"{args.track} disturbance, seed {one_seed(args) or 1}"),
                   set=vsv, set_bridge=bridge or {},
@@ -176,6 +196,7 @@ def cmd_track(args: argparse.Namespace) -> int:
         print(f"vehicle {v['vehicle']:2d}  Sperling Wz lateral {v['Wz_lateral']:.2f}, vertical {v['Wz_vertical']:.2f}"
               f"  (max body acceleration lateral {v['max_abs_body_lateral_acc']:.3f}, vertical "
               f"{v['max_abs_body_vertical_acc']:.3f} m/s²)  max Y/Q {v['max_YQ']:.3f}")
+    print_safety(sm["safety"])
     print(f"wrote vehicle*.csv, {fig}, {out / 'summary.json'}")
     return 0
 

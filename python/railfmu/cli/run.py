@@ -5,11 +5,12 @@ from __future__ import annotations
 import argparse
 import json
 
+from ..analyses.assessment import wheel_safety
 from ..analyses.single_run import run_to_csv
 from ..core.fmu import model_parameter
 from ..plots import time_histories
-from .common import (SPEED_IS_AN_OPTION, add_progress, output_dir, parse_set, positive, progress_on, set_text,
-                     speed_kmh)
+from .common import (SPEED_IS_AN_OPTION, add_progress, output_dir, parse_set, positive, print_safety, progress_on,
+                     set_text, speed_kmh)
 
 
 def cmd_run(args: argparse.Namespace) -> int:
@@ -18,8 +19,9 @@ def cmd_run(args: argparse.Namespace) -> int:
         r = run_to_csv(out / "outputs.csv", args.speed, args.duration, args.output_interval, sv,
                        progress=progress_on(args))
         s = r.summary
+        safety = wheel_safety([r.safety_record], sv)
         summary = dict(speed_kmh=args.speed, duration_s=args.duration, output_interval_s=args.output_interval,
-                       set=sv, **s)
+                       set=sv, **s, safety=safety)
         (out / "summary.json").write_text(json.dumps(summary, indent=2))
         title = f"{args.speed:g} km/h" + (f"; {set_text(sv)}" if sv else "")
         fig = time_histories(r.history, out / "time_histories.png", title=title,
@@ -31,6 +33,7 @@ def cmd_run(args: argparse.Namespace) -> int:
           f"(last {s['window_s']:g} s)")
     print(f"flange contact             {'yes' if s['flange_contact'] else 'no'}")
     print(f"dominant snaking frequency {s['frequency_hz']:.3f} Hz (q1, last {s['window_s']:g} s)")
+    print_safety(safety)
     print(f"wrote {r.csv} (units in {r.units.name}), {fig}, {out / 'summary.json'}")
     return 0
 
