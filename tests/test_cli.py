@@ -23,6 +23,7 @@ import pytest
 
 from railfmu.analyses.bridge import resonance_curve
 from railfmu.analyses.metrics import summarize
+from railfmu.analyses.assessment import wheel_safety
 from railfmu.analyses.single_run import HISTORY, run_to_csv
 from railfmu.cli import build_parser, main, prog_name
 from railfmu.cli.common import speed_range
@@ -279,6 +280,18 @@ def test_streamed_summary_equals_the_in_memory_one_and_its_history_is_bounded(tm
     k = np.searchsorted(res["time"], r.history["time"])
     for name in HISTORY:
         assert np.array_equal(r.history[name], res[name][k])
+
+
+def test_streamed_safety_figures_equal_those_of_the_whole_run(tmp_path, vehicle_fmu):
+    """run's Y/Q, wheel unloading and flange force come from the rows where they are extreme in
+    each block: the same figures, and the same warnings, as wheel_safety of the whole run in
+    memory (250 km/h hunts with flange impacts, so every quantity has a real extreme)."""
+    res = simulate(250.0, 40.0, 0.01, fmu=vehicle_fmu, progress=False)
+    r = run_to_csv(tmp_path / "o.csv", 250.0, 40.0, 0.01, {}, fmu=vehicle_fmu, block_rows=64)
+    assert len(r.safety_record) < len(res) / 4
+    whole, streamed = wheel_safety([res]), wheel_safety([r.safety_record])
+    assert whole["max_flange_force_N"] > 0 and whole["warnings"]
+    assert streamed == whole
 
 
 @pytest.mark.parametrize("sig,status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)], ids=["SIGINT", "SIGTERM"])
