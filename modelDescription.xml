@@ -762,6 +762,21 @@
     <!-- 235 --><ScalarVariable name="wheelset[4].rail.az" valueReference="234" causality="input" variability="continuous" description="rail vertical acceleration (down positive) under wheelset 4, along the moving wheelset (d2z/dt2 = w_tt + 2 v w_xt + v2 w_xx for a deck w(x, t)): the wheelset rides on the rail, so its mass M_w is accelerated with it">
       <Real declaredType="Acceleration" start="0.0"/>
     </ScalarVariable>
+    <!-- 236 --><ScalarVariable name="tolerance" valueReference="300" causality="parameter" variability="fixed" description="local error tolerance of the adaptive step (max over q of h^2/12 |q''_{n+1} - q''_n|, m or rad); 0: the paper's fixed step h">
+      <Real start="0.0" min="0"/>
+    </ScalarVariable>
+    <!-- 237 --><ScalarVariable name="hMin" valueReference="301" causality="parameter" variability="fixed" description="smallest adaptive step (used with tolerance &gt; 0; the steps are h / 2^k, at most 2^11 below h, none below hMin)">
+      <Real declaredType="Time" start="1e-06" min="0" max="0.01"/>
+    </ScalarVariable>
+    <!-- 238 --><ScalarVariable name="stepSize" valueReference="302" causality="output" variability="discrete" description="size of the last internal step">
+      <Real declaredType="Time"/>
+    </ScalarVariable>
+    <!-- 239 --><ScalarVariable name="steps" valueReference="303" causality="output" variability="discrete" description="internal steps taken since the start (accepted ones)">
+      <Real declaredType="Factor"/>
+    </ScalarVariable>
+    <!-- 240 --><ScalarVariable name="rejectedSteps" valueReference="304" causality="output" variability="discrete" description="internal steps the adaptive step rejected and repeated smaller since the start">
+      <Real declaredType="Factor"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <!-- dependencies: the inputs whose values at a communication point each output follows at once,
@@ -895,6 +910,9 @@
       <Unknown index="229" dependencies="106 108 235"/>
       <Unknown index="230" dependencies=""/>
       <Unknown index="231" dependencies=""/>
+      <Unknown index="238" dependencies=""/>
+      <Unknown index="239" dependencies=""/>
+      <Unknown index="240" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="109"/>
@@ -1020,6 +1038,9 @@
       <Unknown index="229"/>
       <Unknown index="230"/>
       <Unknown index="231"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,8 @@
 #ifndef FMU_VARS_H
 #define FMU_VARS_H
 
-typedef enum { FMU_REAL, FMU_INTEGER, FMU_BOOLEAN } fmu_type;
+/* FMU_UNUSED: a value reference the model description leaves free (refused by every get and set) */
+typedef enum { FMU_REAL, FMU_INTEGER, FMU_BOOLEAN, FMU_UNUSED } fmu_type;
 typedef enum {
     FMU_PARAMETER, FMU_CALCULATED, FMU_INPUT, FMU_OUTPUT, FMU_LOCAL, FMU_INDEPENDENT
 } fmu_causality;

@@ -70,9 +70,13 @@ def main(xml_path: str, out_path: str, model_identifier: str) -> int:
                          start=c_double(tnode.get("start"), "0.0"),
                          hasmin=int(mn is not None), min=c_double(mn, "0.0"),
                          hasmax=int(mx is not None), max=c_double(mx, "0.0")))
-    n = len(rows)
-    if sorted(seen) != list(range(n)):
-        sys.exit(f"{xml_path}: value references must be 0..{n - 1} without gaps (the wrapper indexes by them)")
+    # the wrapper indexes by value reference: a reference the XML leaves unused (blocks of
+    # references are reserved per feature) gets a row of type FMU_UNUSED, which every get and set
+    # refuses
+    n = max(seen) + 1 if seen else 0
+    for vr in sorted(set(range(n)) - seen):
+        rows.append(dict(name=f"(unused value reference {vr})", vr=vr, type="FMU_UNUSED", causality="FMU_LOCAL",
+                         variability="FMU_CONSTANT", start="0.0", hasmin=0, min="0.0", hasmax=0, max="0.0"))
     rows.sort(key=lambda r: r["vr"])
 
     guard = f"GEN_{model_identifier.upper()}_VARS_H"

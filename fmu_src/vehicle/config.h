@@ -20,6 +20,7 @@ typedef struct {
     rv_params p;               /* parameters as the physics uses them */
     rv_model m;                /* B, K, C, k0, G_s */
     nm_stepper s;              /* Newmark state and factorisation */
+    nm_adapt a;                /* step-size control and its factor pool (all zero if tolerance = 0) */
     rv_rail rail[RV_NW];       /* rail motion inputs, held over a communication step */
     double rail_load[RV_NDOF]; /* the load they put on the trucks (rv_rail_load), N or N m */
     int rail_loaded;           /* rail_load is not all zero */

@@ -99,6 +99,9 @@ static void update_outputs(fmu_instance *in)
     }
     val[VR_iterations] = d->s.iterations;
     val[VR_meanIterations] = d->s.steps > 0 ? d->s.iterations_total / d->s.steps : 0.0;
+    val[VR_stepSize] = d->a.tol > 0.0 ? d->a.h_last : d->s.h;
+    val[VR_steps] = d->s.steps;
+    val[VR_rejectedSteps] = d->a.rejected;
     val[VR_time] = in->s.time;
 }
 
@@ -118,6 +121,24 @@ fmi2Status model_initialize(fmu_instance *in)
         nm_set_step(&d->s, in->s.val[VR_h]) != 0) {
         fmu_log(in, fmi2Error, FMU_LOG_ERROR, "effective stiffness is not positive definite for h = %g", in->s.val[VR_h]);
         return fmi2Error;
+    }
+    const double tol = in->s.val[VR_tolerance], hmin = in->s.val[VR_hMin];
+    if (tol > 0.0 && hmin > in->s.val[VR_h]) {
+        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "hMin = %g must not exceed h = %g (with tolerance = %g)", hmin,
+                in->s.val[VR_h], tol);
+        return fmi2Error;
+    }
+    if (tol > 0.0) {
+        if (nm_adapt_init(&d->a, &d->s, tol, in->s.val[VR_h], hmin) != 0) {
+            fmu_log(in, fmi2Error, FMU_LOG_ERROR, "effective stiffness is not positive definite for a step "
+                    "between hMin = %g and h = %g", hmin, in->s.val[VR_h]);
+            return fmi2Error;
+        }
+        int nk = 0;
+        for (int k = 0; k <= d->a.kmax; k++) nk += d->a.pool[k].kernel;
+        fmu_log(in, fmi2OK, FMU_LOG_ALL, "adaptive step: tolerance = %g, steps h/2^k from %g s to %g s (%d levels, "
+                "%d of them on the generated kernel)", tol, in->s.val[VR_h], ldexp(in->s.val[VR_h], -d->a.kmax),
+                d->a.kmax + 1, nk);
     }
     fmu_log(in, fmi2OK, FMU_LOG_ALL, "stepper: %s", d->s.kernel ? "the kernel generated for the matrices' sparsity pattern"
             : "generic sparse loops (the matrices do not fit the generated kernel's pattern; same results, slower)");
@@ -163,9 +184,86 @@ static const char *step_error(int rc)
     }
 }
 
+/* what the adaptive step's hooks (nm_adapt_io) need: the instance, its input derivatives (NULL
+ * when the inputs are held), the start of the communication step, the end of the last step */
+typedef struct {
+    fmu_instance *in;
+    const double *der;
+    double t0, tau;
+    int events;
+} adapt_ctx;
+
+static int adapt_force(void *ctx, const double *q, const double *qd, double *F)
+{
+    return force(&((adapt_ctx *)ctx)->in->s.d, q, qd, F);
+}
+
+static const double *adapt_load(void *ctx, double tau)
+{
+    adapt_ctx *c = (adapt_ctx *)ctx;
+    ModelData *d = &c->in->s.d;
+    if (c->der) read_inputs_at(d, c->in->s.val, c->der, tau);
+    return rail_load(d);
+}
+
+/* flags tracked whether or not events are logged: the state must not depend on logging */
+static void track_contacts(fmu_instance *in, double t, int events)
+{
+    ModelData *d = &in->s.d;
+    for (int j = 0; j < RV_NW; j++) {
+        const int c = fabs(d->s.q[2 * j] - d->rail[j].y) > d->p.d;
+        if (events && c != d->in_contact[j])
+            fmu_log(in, fmi2OK, FMU_LOG_EVENTS, "t = %.6f s: flange contact of wheelset %d %s", t, j + 1,
+                    c ? "begins" : "ends");
+        d->in_contact[j] = c;
+    }
+}
+
+static void adapt_accepted(void *ctx, double tau)
+{
+    adapt_ctx *c = (adapt_ctx *)ctx;
+    ModelData *d = &c->in->s.d;
+    d->distance += d->p.v * (tau - c->tau);
+    c->tau = tau;
+    track_contacts(c->in, c->t0 + tau, c->events);
+}
+
+/* fmi2DoStep with tolerance > 0: controlled steps (newmark.h, docs/model.md "Adaptive step") */
+static fmi2Status adaptive_do_step(fmu_instance *in, double H)
+{
+    ModelData *d = &in->s.d;
+    const double t0 = in->s.time, hg = ldexp(d->a.hmax, -d->a.kmax);
+    if (H / hg > 1e12) {
+        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "communicationStepSize = %g needs more than 1e12 steps of h/2^%d = %g",
+                H, d->a.kmax, hg);
+        return fmi2Error;
+    }
+    adapt_ctx c = {in, inputs_move(in->s.input_der) ? in->s.input_der : NULL, t0, 0.0,
+                   fmu_log_enabled(in, FMU_LOG_EVENTS)};
+    const nm_adapt_io io = {adapt_force, adapt_load, adapt_accepted, &c};
+    read_inputs(d, in->s.val);
+    double done = 0.0;
+    const int rc = nm_adapt_advance(&d->a, &d->s, H, &io, d->eps, d->max_iterations, &done);
+    if (rc < 0) {
+        in->s.time = t0 + done;
+        in->s.last_successful_time = in->s.time;
+        if (c.der) read_inputs_at(d, in->s.val, c.der, done); /* the rail of the last good state */
+        update_outputs(in);
+        fmu_log(in, fmi2Discard, FMU_LOG_ERROR,
+                "fmi2DoStep: %s at t = %.9g s (v = %g m/s, step %g s, the smallest hMin allows; epsilon = %g N, "
+                "maxIterations = %d); state kept at the last successful time %.9g s",
+                step_error(rc), in->s.time, d->p.v, d->s.h, d->eps, d->max_iterations, in->s.time);
+        return fmi2Discard;
+    }
+    in->s.time = t0 + H;
+    update_outputs(in);
+    return fmi2OK;
+}
+
 fmi2Status model_do_step(fmu_instance *in, double H)
 {
     ModelData *d = &in->s.d;
+    if (d->a.tol > 0.0) return adaptive_do_step(in, H);
     const double t0 = in->s.time;
     /* equal sub-steps no longer than h that land exactly on t + H */
     const double h = in->s.val[VR_h];
@@ -277,6 +375,7 @@ int model_state_valid(const ModelData *d)
         for (int k = 0; k < d->m.Ap_vert[row].n; k++)
             if (d->m.Ap_vert[row].col[k] < 0 || d->m.Ap_vert[row].col[k] >= RV_NDOF) return 0;
     }
+    if (d->a.tol != 0.0 && !nm_adapt_valid(&d->a, s)) return 0;
     /* loop bounds too: a forged state must not make a step run for hours */
     return d->max_iterations >= 1 && d->max_iterations <= 1000000 && d->eps > 0.0 && isfinite(d->eps) &&
            s->h > 0.0 && s->h <= FMU_VARS[VR_h].max;

@@ -456,3 +456,187 @@ int nm_valid(const nm_stepper *s)
     if (!(s->h > 0.0) || s->a0 != 4.0 / (s->h * s->h) || s->a1 != 2.0 / s->h || s->a2 != 4.0 / s->h) return 0;
     return csr_valid(&s->Cs, n, 0) && csr_valid(&s->L, n, -1) && csr_valid(&s->Lt, n, 1);
 }
+
+/* ---- step-size control (newmark.h) ---- */
+
+static void factor_save(nm_factor *f, const nm_stepper *s)
+{
+    f->h = s->h; f->a0 = s->a0; f->a1 = s->a1; f->a2 = s->a2;
+    f->form = s->form; f->kernel = s->kernel;
+    f->Cs = s->Cs; f->L = s->L; f->Lt = s->Lt;
+    memcpy(f->Ldinv, s->Ldinv, sizeof f->Ldinv);
+    f->ng = s->ng; f->nit = s->nit;
+    memcpy(f->gi, s->gi, sizeof f->gi);
+    memcpy(f->G, s->G, sizeof f->G);
+    f->nfix = s->nfix;
+    memcpy(f->fix, s->fix, sizeof f->fix);
+}
+
+static void csr_copy(nm_csr *d, const nm_csr *S, int n)
+{
+    const int nnz = S->row[n];
+    memcpy(d->row, S->row, sizeof(int) * (size_t)(n + 1));
+    memcpy(d->col, S->col, sizeof(int) * (size_t)nnz);
+    memcpy(d->val, S->val, sizeof(double) * (size_t)nnz);
+}
+
+/* the stepper takes f's factorisation: only the non-zeros are copied (the change of step is
+ * then cheap), which leaves the stepper exactly as nm_set_step(f->h) would in every entry nm_step
+ * reads */
+static void factor_load(nm_stepper *s, const nm_factor *f)
+{
+    const int n = s->n;
+    s->h = f->h; s->a0 = f->a0; s->a1 = f->a1; s->a2 = f->a2;
+    s->form = f->form; s->kernel = f->kernel;
+    csr_copy(&s->Cs, &f->Cs, n);
+    csr_copy(&s->L, &f->L, n);
+    csr_copy(&s->Lt, &f->Lt, n);
+    memcpy(s->Ldinv, f->Ldinv, sizeof s->Ldinv);
+    s->ng = f->ng; s->nit = f->nit;
+    memcpy(s->gi, f->gi, sizeof s->gi);
+    memcpy(s->G, f->G, sizeof(double) * (size_t)(f->ng * NM_MAX_F));
+    s->nfix = f->nfix;
+    memcpy(s->fix, f->fix, sizeof s->fix);
+}
+
+int nm_adapt_init(nm_adapt *a, nm_stepper *s, double tol, double hmax, double hmin)
+{
+    memset(a, 0, sizeof *a);
+    if (!(tol > 0.0) || !isfinite(tol) || !(hmax > 0.0) || !isfinite(hmax)) return NM_ESINGULAR;
+    int kmax = 0;
+    while (kmax < NM_POOL - 1 && ldexp(hmax, -(kmax + 1)) >= hmin) kmax++;
+    for (int k = kmax; k >= 0; k--) { /* level 0 last: the stepper is left holding it */
+        if (nm_set_step(s, ldexp(hmax, -k)) != 0) return NM_ESINGULAR;
+        factor_save(&a->pool[k], s);
+    }
+    a->tol = tol;
+    a->hmax = hmax;
+    a->kmax = kmax;
+    a->level = 0;
+    a->loaded = 0;
+    a->tick = 0;
+    return 0;
+}
+
+/* what a step changes in the stepper: saved before a trial step, put back if it is rejected */
+typedef struct {
+    double q[NM_MAX_N], qd[NM_MAX_N], qdd[NM_MAX_N], F[NM_MAX_F], F_prev[NM_MAX_F];
+    double steps, iterations_total;
+    int iterations;
+} nm_snapshot;
+
+static void snapshot_take(nm_snapshot *z, const nm_stepper *s)
+{
+    memcpy(z->q, s->q, sizeof z->q);
+    memcpy(z->qd, s->qd, sizeof z->qd);
+    memcpy(z->qdd, s->qdd, sizeof z->qdd);
+    memcpy(z->F, s->F, sizeof z->F);
+    memcpy(z->F_prev, s->F_prev, sizeof z->F_prev);
+    z->steps = s->steps;
+    z->iterations_total = s->iterations_total;
+    z->iterations = s->iterations;
+}
+
+static void snapshot_put(nm_stepper *s, const nm_snapshot *z)
+{
+    memcpy(s->q, z->q, sizeof z->q);
+    memcpy(s->qd, z->qd, sizeof z->qd);
+    memcpy(s->qdd, z->qdd, sizeof z->qdd);
+    memcpy(s->F, z->F, sizeof z->F);
+    memcpy(s->F_prev, z->F_prev, sizeof z->F_prev);
+    s->steps = z->steps;
+    s->iterations_total = z->iterations_total;
+    s->iterations = z->iterations;
+}
+
+/* the finer level a rejected step of level k asks for: the estimate falls as h^3 (a factor 8
+ * per level), so as many levels as that needs, at least one */
+static int finer_level(const nm_adapt *a, int k, double ratio)
+{
+    int dk = 1;
+    double fall = 8.0;
+    while (k + dk < a->kmax && ratio > fall) { dk++; fall *= 8.0; }
+    return k + dk;
+}
+
+int nm_adapt_advance(nm_adapt *a, nm_stepper *s, double span, const nm_adapt_io *io, double eps, int maxit,
+                     double *done)
+{
+    const double hg = ldexp(a->hmax, -a->kmax); /* the grid */
+    const double x = span / hg;
+    long long n = llround(x);
+    const int on_grid = n >= 1 && fabs(x - (double)n) <= 1e-9 * x;
+    if (!on_grid) n = (long long)floor(x);
+    long long done_ticks = 0;
+    nm_snapshot z;
+    *done = 0.0;
+    while (done_ticks < n) {
+        int k = a->level;
+        long long st = 1LL << (a->kmax - k);
+        while (st > n - done_ticks || a->tick % st != 0) { k++; st >>= 1; } /* land, stay aligned */
+        if (k != a->loaded) { factor_load(s, &a->pool[k]); a->loaded = k; }
+        snapshot_take(&z, s);
+        const double *p = io->load(io->ctx, (double)(done_ticks + st) * hg);
+        const int rc = nm_step(s, p, io->force, io->ctx, eps, maxit);
+        if (rc == NM_EFORCE || (rc < 0 && k == a->kmax)) return rc;
+        double est = INFINITY;
+        if (rc >= 0) { /* est = h^2/12 max |q''_{n+1} - q''_n| */
+            double dmax = 0.0;
+            for (int i = 0; i < s->n; i++) dmax = fmax(dmax, fabs(s->qdd[i] - z.qdd[i]));
+            est = s->h * s->h / 12.0 * dmax;
+        }
+        if (rc < 0 || (est > a->tol && k < a->kmax)) {
+            if (rc >= 0) snapshot_put(s, &z); /* a failed step changed nothing */
+            a->level = finer_level(a, k, rc < 0 ? 1.0 : est / a->tol); /* no convergence: one level */
+            a->rejected += 1.0;
+            continue;
+        }
+        a->tick = (a->tick + st) % (1LL << a->kmax);
+        done_ticks += st;
+        a->accepted += 1.0;
+        a->h_last = s->h;
+        *done = (double)done_ticks * hg;
+        if (io->accepted) io->accepted(io->ctx, *done);
+        if (k == a->level && k > 0 && est <= a->tol / 16.0) a->level = k - 1; /* 8 est <= tol / 2 */
+    }
+    if (!on_grid) { /* the rest, shorter than the grid: one step of its own, off the grid */
+        const double rest = span - (double)n * hg;
+        const int rc = rest < 0.5 * hg ? nm_set_short_step(s, rest) : nm_set_step(s, rest);
+        if (rc != 0) return NM_ESINGULAR;
+        a->loaded = -1;
+        const double *p = io->load(io->ctx, span);
+        const int rs = nm_step(s, p, io->force, io->ctx, eps, maxit);
+        if (rs < 0) { /* back to the grid's factor, so that the state stays consistent */
+            factor_load(s, &a->pool[a->level]);
+            a->loaded = a->level;
+            return rs;
+        }
+        a->tick = 0; /* the grid's origin moves to the end of span */
+        a->accepted += 1.0;
+        a->h_last = rest;
+        if (io->accepted) io->accepted(io->ctx, span);
+    }
+    *done = span;
+    return 0;
+}
+
+int nm_adapt_valid(const nm_adapt *a, const nm_stepper *s)
+{
+    if (!(a->tol > 0.0) || !isfinite(a->tol) || !(a->hmax > 0.0) || !isfinite(a->hmax)) return 0;
+    if (a->kmax < 0 || a->kmax >= NM_POOL || a->level < 0 || a->level > a->kmax) return 0;
+    if (a->loaded < -1 || a->loaded > a->kmax || a->tick < 0 || a->tick >= (1LL << a->kmax)) return 0;
+    if (a->loaded >= 0 && s->h != a->pool[a->loaded].h) return 0;
+    for (int k = 0; k <= a->kmax; k++) {
+        const nm_factor *f = &a->pool[k];
+        if (f->h != ldexp(a->hmax, -k) || f->form != NM_DISPLACEMENT) return 0;
+        if (f->ng < 0 || f->ng > s->n || s->n < 1 || s->n > NM_MAX_N) return 0;
+        const nm_csr *S[3] = {&f->Cs, &f->L, &f->Lt};
+        for (int m = 0; m < 3; m++)
+            if (S[m]->row[s->n] < 0 || S[m]->row[s->n] > NM_MAX_NNZ) return 0;
+        nm_stepper t = *s; /* the stepper as it would be with this level: nm_valid checks it all */
+        t.ng = 0; /* G's rows are copied up to ng: bound it first */
+        factor_load(&t, f);
+        if (!nm_valid(&t)) return 0;
+    }
+    return 1;
+}

@@ -111,4 +111,66 @@ int nm_step(nm_stepper *s, const double *p, nm_force_fn force, void *ctx, double
 /* 1 if every size and index in s is in range (safe to step after restoring raw bytes). */
 int nm_valid(const nm_stepper *s);
 
+/* ---- step-size control (docs/model.md "Adaptive step") ----
+ * The steps are h / 2^k, k = 0..kmax (h the largest step), each factorisation computed once and
+ * kept in a pool, so that a change of step costs a copy of the factor's non-zeros, not a
+ * refactorisation. A step of level k starts only at a multiple of h / 2^k from the grid's origin
+ * (time_of_origin + tick * h / 2^kmax), so a trajectory whose communication points lie on the
+ * grid does not depend on them. After a trial step the local error is estimated from the change
+ * of acceleration over the step, est = h^2/12 max_i |q''_{n+1,i} - q''_{n,i}| (m or rad); a step
+ * with est > tol, or whose force iteration does not converge, is undone and repeated at a finer
+ * level; after a step with est <= tol / 16 the next one may be twice as long. At kmax a step is
+ * accepted whatever est is (the floor hMin). Plain data, no pointers, like nm_stepper. */
+#define NM_POOL 12 /* levels k = 0..11: h down to h / 2048 */
+
+/* what nm_set_step computes for one step size (the fields of nm_stepper that depend on h) */
+typedef struct {
+    double h, a0, a1, a2;
+    int form, kernel;
+    nm_csr Cs, L, Lt;
+    double Ldinv[NM_MAX_N];
+    int ng, nit, gi[NM_MAX_N];
+    double G[NM_MAX_N * NM_MAX_F];
+    int nfix, fix[NM_MAX_N];
+} nm_factor;
+
+typedef struct {
+    double tol;              /* m or rad, > 0 */
+    double hmax;             /* h, the step of level 0, s */
+    int kmax;                /* finest level: hmax / 2^kmax >= hMin */
+    int level;               /* the level the controller asks for next */
+    int loaded;              /* level whose factor the stepper holds, -1: another (an off-grid step) */
+    long long tick;          /* steps of hmax / 2^kmax since the grid's origin */
+    double h_last;           /* size of the last accepted step, s */
+    double accepted, rejected; /* counters */
+    nm_factor pool[NM_POOL]; /* pool[k]: the factor of hmax / 2^k, k <= kmax */
+} nm_adapt;
+
+/* Factor every level of the pool (kmax the largest k with hmax / 2^k >= hmin, at most
+ * NM_POOL - 1) and start on level 0 at tick 0. Leaves the stepper holding level 0's factor.
+ * Returns 0, or NM_ESINGULAR (a level's K* not positive definite, tol or hmax not > 0). */
+int nm_adapt_init(nm_adapt *a, nm_stepper *s, double tol, double hmax, double hmin);
+
+/* What the controller asks of the model around each trial step: `load(ctx, tau)` before it (tau:
+ * time from the start of the span to the step's end, s; sets whatever `force` reads of the
+ * inputs and returns the load p, or NULL), `accepted(ctx, tau)` (may be NULL) after each
+ * accepted step. */
+typedef struct {
+    nm_force_fn force;
+    const double *(*load)(void *ctx, double tau);
+    void (*accepted)(void *ctx, double tau);
+    void *ctx;
+} nm_adapt_io;
+
+/* Advance by `span` seconds exactly, in controlled steps (the last one off the grid if span does
+ * not end on it, which then moves the grid's origin to the end of span). Returns 0 with
+ * *done = span, or on failure (no convergence or a non-finite state at kmax, or in the off-grid
+ * step; a failed force) the stepper's error code, with the stepper at the last accepted step and
+ * *done the time advanced to it. */
+int nm_adapt_advance(nm_adapt *a, nm_stepper *s, double span, const nm_adapt_io *io, double eps, int maxit,
+                     double *done);
+
+/* 1 if a (restored from raw bytes) is consistent with s and safe to step with. */
+int nm_adapt_valid(const nm_adapt *a, const nm_stepper *s);
+
 #endif
