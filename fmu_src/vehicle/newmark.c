@@ -459,11 +459,28 @@ int nm_valid(const nm_stepper *s)
 
 /* ---- step-size control (newmark.h) ---- */
 
+static void tri_pack(nm_tri *d, const nm_csr *S, int n)
+{
+    const int nnz = S->row[n];
+    memcpy(d->row, S->row, sizeof(int) * (size_t)(n + 1));
+    memcpy(d->col, S->col, sizeof(int) * (size_t)nnz);
+    memcpy(d->val, S->val, sizeof(double) * (size_t)nnz);
+}
+
+static void tri_unpack(nm_csr *d, const nm_tri *S, int n)
+{
+    const int nnz = S->row[n];
+    memcpy(d->row, S->row, sizeof(int) * (size_t)(n + 1));
+    memcpy(d->col, S->col, sizeof(int) * (size_t)nnz);
+    memcpy(d->val, S->val, sizeof(double) * (size_t)nnz);
+}
+
 static void factor_save(nm_factor *f, const nm_stepper *s)
 {
     f->h = s->h; f->a0 = s->a0; f->a1 = s->a1; f->a2 = s->a2;
     f->form = s->form; f->kernel = s->kernel;
-    f->Cs = s->Cs; f->L = s->L; f->Lt = s->Lt;
+    tri_pack(&f->L, &s->L, s->n);
+    tri_pack(&f->Lt, &s->Lt, s->n);
     memcpy(f->Ldinv, s->Ldinv, sizeof f->Ldinv);
     f->ng = s->ng; f->nit = s->nit;
     memcpy(f->gi, s->gi, sizeof f->gi);
@@ -472,25 +489,22 @@ static void factor_save(nm_factor *f, const nm_stepper *s)
     memcpy(f->fix, s->fix, sizeof f->fix);
 }
 
-static void csr_copy(nm_csr *d, const nm_csr *S, int n)
-{
-    const int nnz = S->row[n];
-    memcpy(d->row, S->row, sizeof(int) * (size_t)(n + 1));
-    memcpy(d->col, S->col, sizeof(int) * (size_t)nnz);
-    memcpy(d->val, S->val, sizeof(double) * (size_t)nnz);
-}
-
-/* the stepper takes f's factorisation: only the non-zeros are copied (the change of step is
- * then cheap), which leaves the stepper exactly as nm_set_step(f->h) would in every entry nm_step
- * reads */
+/* the stepper takes f's factorisation: only the non-zeros are copied (a change of step is then
+ * cheap), which leaves the stepper as nm_set_step(f->h) would in every entry nm_step reads */
 static void factor_load(nm_stepper *s, const nm_factor *f)
 {
     const int n = s->n;
+    if (f->kernel != s->kernel) { /* C's layout follows the kernel (set_step) */
+#ifndef NM_NO_KERNEL
+        if (f->kernel) to_pattern(&s->Cs, s->C, n, nmk_C_row, nmk_C_col);
+        else
+#endif
+            to_csr(&s->Cs, s->C, n, 0);
+    }
     s->h = f->h; s->a0 = f->a0; s->a1 = f->a1; s->a2 = f->a2;
     s->form = f->form; s->kernel = f->kernel;
-    csr_copy(&s->Cs, &f->Cs, n);
-    csr_copy(&s->L, &f->L, n);
-    csr_copy(&s->Lt, &f->Lt, n);
+    tri_unpack(&s->L, &f->L, n);
+    tri_unpack(&s->Lt, &f->Lt, n);
     memcpy(s->Ldinv, f->Ldinv, sizeof s->Ldinv);
     s->ng = f->ng; s->nit = f->nit;
     memcpy(s->gi, f->gi, sizeof s->gi);
@@ -630,9 +644,12 @@ int nm_adapt_valid(const nm_adapt *a, const nm_stepper *s)
         const nm_factor *f = &a->pool[k];
         if (f->h != ldexp(a->hmax, -k) || f->form != NM_DISPLACEMENT) return 0;
         if (f->ng < 0 || f->ng > s->n || s->n < 1 || s->n > NM_MAX_N) return 0;
-        const nm_csr *S[3] = {&f->Cs, &f->L, &f->Lt};
-        for (int m = 0; m < 3; m++)
-            if (S[m]->row[s->n] < 0 || S[m]->row[s->n] > NM_MAX_NNZ) return 0;
+        if (f->L.row[s->n] < 0 || f->L.row[s->n] > NM_TRI_NNZ || f->Lt.row[s->n] < 0 || f->Lt.row[s->n] > NM_TRI_NNZ)
+            return 0;
+        if (f->kernel != 0 && f->kernel != 1) return 0;
+#ifndef NM_NO_KERNEL
+        if (f->kernel && s->n != NMK_N) return 0; /* factor_load lays C out on the kernel's rows */
+#endif
         nm_stepper t = *s; /* the stepper as it would be with this level: nm_valid checks it all */
         t.ng = 0; /* G's rows are copied up to ng: bound it first */
         factor_load(&t, f);

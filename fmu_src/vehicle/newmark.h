@@ -121,13 +121,23 @@ int nm_valid(const nm_stepper *s);
  * with est > tol, or whose force iteration does not converge, is undone and repeated at a finer
  * level; after a step with est <= tol / 16 the next one may be twice as long. At kmax a step is
  * accepted whatever est is (the floor hMin). Plain data, no pointers, like nm_stepper. */
-#define NM_POOL 12 /* levels k = 0..11: h down to h / 2048 */
+#define NM_POOL 10 /* levels k = 0..9: h down to h / 512 */
+#define NM_TRI_NNZ (NM_MAX_N * (NM_MAX_N - 1) / 2) /* a strictly triangular n x n matrix at most */
 
-/* what nm_set_step computes for one step size (the fields of nm_stepper that depend on h) */
+/* a strictly triangular factor in compressed rows, packed to its largest size (the pool's size
+ * is part of every saved FMU state) */
+typedef struct {
+    int row[NM_MAX_N + 1];
+    int col[NM_TRI_NNZ];
+    double val[NM_TRI_NNZ];
+} nm_tri;
+
+/* what nm_set_step computes for one step size: the fields of nm_stepper that depend on h (C's
+ * sparse copy Cs does not; only its layout follows `kernel`) */
 typedef struct {
     double h, a0, a1, a2;
     int form, kernel;
-    nm_csr Cs, L, Lt;
+    nm_tri L, Lt;
     double Ldinv[NM_MAX_N];
     int ng, nit, gi[NM_MAX_N];
     double G[NM_MAX_N * NM_MAX_F];
