@@ -150,7 +150,7 @@ test: fmus driver $(if $(filter 1,$(WIN64)),driver-win64)
 BENCH_SRC := fmu_src/bench/bench_stepper.c fmu_src/bench/nm_dense.c $(RailVehicle_DIR)/rv_physics.c $(RailVehicle_DIR)/newmark.c
 BENCH_HDR := fmu_src/bench/nm_dense.h $(RailVehicle_DIR)/rv_physics.h $(RailVehicle_DIR)/newmark.h
 # plus, as an in-process baseline, newmark.c built without the generated kernel, its functions renamed
-NML_RENAME := $(foreach f,init set_step set_short_step start step valid,-Dnm_$(f)=nml_$(f))
+NML_RENAME := $(foreach f,init set_step set_short_step start step valid adapt_init adapt_advance adapt_valid,-Dnm_$(f)=nml_$(f))
 $(BUILD)/bench/newmark_loops.o: $(RailVehicle_DIR)/newmark.c $(RailVehicle_DIR)/newmark.h
 	@mkdir -p $(@D)
 	$(CC) $(CWARN) $(OPT) $(FPCONTRACT) -DNM_NO_KERNEL $(NML_RENAME) -I$(RailVehicle_DIR) -c -o $@ $<
