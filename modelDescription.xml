@@ -183,7 +183,7 @@
     <!-- 42 --><ScalarVariable name="x_0" valueReference="41" causality="parameter" variability="fixed" description="position of the body centre along the track at t = 0">
       <Real declaredType="Length" start="0.0"/>
     </ScalarVariable>
-    <!-- 43 --><ScalarVariable name="h" valueReference="42" causality="parameter" variability="fixed" description="internal Newmark step (upper bound; sub-steps are equal within a communication step)">
+    <!-- 43 --><ScalarVariable name="h" valueReference="42" causality="parameter" variability="fixed" description="internal Newmark step (upper bound; sub-steps are equal within a communication step; with tolerance &gt; 0 the largest adaptive step)">
       <Real declaredType="Time" start="0.0001" min="0" max="0.01"/>
     </ScalarVariable>
     <!-- 44 --><ScalarVariable name="lambda" valueReference="43" causality="parameter" variability="tunable" description="friction smoothing speed of eq. 6">
@@ -762,10 +762,10 @@
     <!-- 235 --><ScalarVariable name="wheelset[4].rail.az" valueReference="234" causality="input" variability="continuous" description="rail vertical acceleration (down positive) under wheelset 4, along the moving wheelset (d2z/dt2 = w_tt + 2 v w_xt + v2 w_xx for a deck w(x, t)): the wheelset rides on the rail, so its mass M_w is accelerated with it">
       <Real declaredType="Acceleration" start="0.0"/>
     </ScalarVariable>
-    <!-- 236 --><ScalarVariable name="tolerance" valueReference="300" causality="parameter" variability="fixed" description="local error tolerance of the adaptive step (max over q of h^2/12 |q''_{n+1} - q''_n|, m or rad); 0: the paper's fixed step h">
-      <Real start="0.0" min="0"/>
+    <!-- 236 --><ScalarVariable name="tolerance" valueReference="300" causality="parameter" variability="fixed" description="local error tolerance of the adaptive step (max over q of h^2/12 |q''_{n+1} - q''_n|, m, or rad for the angles); 0: the paper's fixed step h">
+      <Real declaredType="Length" start="0.0" min="0"/>
     </ScalarVariable>
-    <!-- 237 --><ScalarVariable name="hMin" valueReference="301" causality="parameter" variability="fixed" description="smallest adaptive step (used with tolerance &gt; 0; the steps are h / 2^k, at most 2^11 below h, none below hMin)">
+    <!-- 237 --><ScalarVariable name="hMin" valueReference="301" causality="parameter" variability="fixed" description="smallest adaptive step (used with tolerance &gt; 0; the steps are h / 2^k, k at most 9, none below hMin)">
       <Real declaredType="Time" start="1e-06" min="0" max="0.01"/>
     </ScalarVariable>
     <!-- 238 --><ScalarVariable name="stepSize" valueReference="302" causality="output" variability="discrete" description="size of the last internal step">

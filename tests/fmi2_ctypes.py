@@ -97,7 +97,8 @@ class FMU:
                                  _num(v.max if v.max is not None else (dt.max if dt else None)),
                                  dt.name if dt else None))
         self.by_name = {v.name: v for v in self.vars}
-        self.n_vars = len(self.vars)
+        self.n_vars = max(v.vr for v in self.vars) + 1     # the first reference past them all
+        self.unused = sorted(set(range(self.n_vars)) - {v.vr for v in self.vars})  # references left free
         de = self.md.defaultExperiment
         self.step = float(de.stepSize) if de is not None and de.stepSize else 1e-3
         self._declare()

@@ -254,10 +254,14 @@ def test_null_arrays_unknown_references_and_types(fmu):
     assert L.fmi2SetReal(s.c, None, 0, None) == F.OK
     assert L.fmi2GetReal(s.c, (C.c_uint * 1)(0), 1, None) == F.ERROR
     assert "NULL array" in s.messages()[-1]
-    for bad_vr in (fmu.n_vars, 2**32 - 1):
-        s.reset(); s.init()
-        st, _ = s.get_real([bad_vr])
-        assert st == F.ERROR and f"unknown value reference {bad_vr}" in s.messages()[-1]
+    for bad_vr in (fmu.n_vars, 2**32 - 1, *fmu.unused[:1], *fmu.unused[-1:]):   # past the end, or left free
+        for op in ("get Real", "set Real", "get Integer", "set Boolean"):
+            s.reset(); s.init()
+            st = {"get Real": lambda: s.get_real([bad_vr])[0], "set Real": lambda: s.set_real([bad_vr], [0.0]),
+                  "get Integer": lambda: s.get_integer([bad_vr])[0],
+                  "set Boolean": lambda: s.set_boolean([bad_vr], [0])}[op]()
+            msg = s.messages()[-1]
+            assert st == F.ERROR and "unknown value reference" in msg and str(bad_vr) in msg, (op, msg)
     real = next(v for v in fmu.vars if v.type == "Real")
     s.reset(); s.init()
     assert s.get_integer([real.vr])[0] == F.ERROR
@@ -368,9 +372,10 @@ def test_model_description_states_ranges(fmu):
 
 
 def test_model_description_is_self_consistent(fmu):
-    """What the checkers leave out: value references 0..N-1, each once (the wrapper indexes by
-    them), and every start value inside its [min, max]."""
-    assert sorted(v.vr for v in fmu.vars) == list(range(fmu.n_vars))
+    """What the checkers leave out: each value reference once (the wrapper indexes by them; blocks
+    of references may be left unused), and every start value inside its [min, max]."""
+    vrs = [v.vr for v in fmu.vars]
+    assert len(set(vrs)) == len(vrs) and min(vrs) == 0
     outside = [(v.name, v.start, v.min, v.max) for v in fmu.vars if v.start is not None
                and ((v.min is not None and v.start < v.min) or (v.max is not None and v.start > v.max))]
     assert not outside

@@ -24,6 +24,13 @@ is asserted.
    Platform's engine, for 1 and 4 vehicles: its wall time (FMUs stepped in the calling thread, as
    the SSD asks, and in libcosim's default thread pool) against railfmu.cosim's Jacobi run, and
    how far the two agree.
+7. A work-precision diagram of the integrators (build/bench/work_precision.png): the error of q
+   (max over the 23 coordinates and the 10 ms samples, m or rad) against a fine fixed step
+   (h = 2.5 us, epsilon = 1e-5 N) versus CPU time per simulated second, at 200 and 250 km/h, over
+   the first 10 s and over 0.5 s from the state at 40 s (the hunting at 250 km/h): the fixed step
+   at several h and the adaptive step (`tolerance`, h = 2 ms the largest step) at several
+   tolerances, both timed as the stepper alone (bench_stepper; their errors from the FMU, the same
+   arithmetic), and scipy's LSODA, Radau and DOP853 at several rtol (their own wall time).
 Writes everything to --json (build/bench.json).
 """
 from __future__ import annotations
@@ -216,6 +223,140 @@ def baselines(exe: Path, at: float, span: float, repeat: int) -> dict:
     return res
 
 
+# ---------------------------------------------------------------------- 7. work precision ----
+WP_FIXED_H = (1e-4, 2e-4, 5e-4, 1e-3)                 # s; 1e-4 is the paper's
+WP_TOLERANCES = (1e-8, 1e-9, 1e-10, 1e-11, 1e-12)     # m or rad (the adaptive step's estimate)
+WP_HMAX = 2e-3                                        # s, the adaptive step's largest
+WP_RTOL = {"LSODA": (1e-5, 1e-7, 1e-9), "Radau": (1e-5, 1e-7), "DOP853": (1e-5, 1e-7, 1e-9)}
+
+
+def state_at(speed_kmh: float, at: float) -> np.ndarray:
+    """q, q' (46 values) at time `at` (s) of the run from the paper's initial state at `speed_kmh`;
+    at 0 the initial state itself (q_start, qd_start of the model description)."""
+    from railfmu import simulate
+    from railfmu.core.fmu import start_values
+    if at == 0.0:
+        sv = start_values()
+        return np.array([sv[n.replace("[", "_start[")] for n in Q + QD])
+    r = simulate(speed_kmh=speed_kmh, duration=at, output_interval=0.01, outputs=Q + QD, progress=False)
+    return np.array([r[n][-1] for n in Q + QD])
+
+
+def work_precision(exe: Path, repeat: int, quick: bool) -> dict:
+    import reference_model as rm
+    from scipy.integrate import solve_ivp
+    from railfmu import simulate
+    from railfmu.core.errors import SimulationError
+    section("7. work precision: error against h = 2.5 us versus CPU time per simulated second")
+    cases = [(200.0, 0.0, 2.0 if quick else 10.0), (250.0, 0.0, 2.0 if quick else 10.0),
+             (200.0, 4.0 if quick else 40.0, 0.2 if quick else 0.5), (250.0, 4.0 if quick else 40.0, 0.2 if quick else 0.5)]
+    out = []
+    for speed, at, span in cases:
+        label = f"{speed:g} km/h, " + (f"first {span:g} s" if at == 0.0 else f"{span:g} s from {at:g} s")
+        y_start = state_at(speed, at)
+        y0 = y_start if at > 0.0 else None
+        sv = {} if y0 is None else {**{f"q_start[{i + 1}]": y0[i] for i in range(23)},
+                                    **{f"qd_start[{i + 1}]": y0[23 + i] for i in range(23)}}
+
+        def fmu_q(**extra) -> np.ndarray:
+            r = simulate(speed_kmh=speed, duration=span, output_interval=0.01, outputs=Q, progress=False,
+                         start_values={**sv, **extra})
+            return np.column_stack([r[n] for n in Q])
+        fine = fmu_q(h=2.5e-6, epsilon=1e-5, maxIterations=1000)
+        state_args: list[str] = []
+        tmp = None
+        if y0 is not None:
+            tmp = tempfile.NamedTemporaryFile("w", suffix=".txt", delete=False)
+            np.savetxt(tmp, y0)
+            tmp.close()
+            state_args = ["--state", tmp.name]
+        points = []
+        try:
+            def stepper_cost(*args: str) -> dict:
+                with tempfile.NamedTemporaryFile(suffix=".json") as f:
+                    subprocess.run([str(exe), *state_args, "--duration", str(span), "--speeds", str(speed),
+                                    "--repeat", str(repeat if at == 0.0 else 10 * repeat), "--only-optimised", *args,
+                                    "--json", f.name], check=True, capture_output=True, text=True)
+                    return json.loads(Path(f.name).read_text())["speeds"][0]
+            for h in WP_FIXED_H:
+                try:
+                    err = float(np.abs(fmu_q(h=h) - fine).max())
+                except SimulationError:
+                    points.append(dict(method="fixed", h_s=h, error_m=None, note="the force iteration did not converge"))
+                    continue
+                c = stepper_cost("--h", str(h))
+                points.append(dict(method="fixed", h_s=h, error_m=err, cpu_ms_per_s=1e3 / c["realtime_factor"],
+                                   steps=c["steps"]))
+            for tol in WP_TOLERANCES:
+                err = float(np.abs(fmu_q(h=WP_HMAX, tolerance=tol, hMin=1e-6) - fine).max())
+                c = stepper_cost("--h", str(WP_HMAX), "--tolerance", str(tol), "--hmin", "1e-6")
+                points.append(dict(method="adaptive", tolerance=tol, h_s=WP_HMAX, error_m=err,
+                                   cpu_ms_per_s=1e3 / c["realtime_factor"], steps=c["steps"],
+                                   rejected=c["rejected_steps"]))
+        finally:
+            if tmp:
+                os.unlink(tmp.name)
+        p, v = rm.PAPER, speed / 3.6
+        Bd = np.diag(rm.mass_matrix(p))
+        K, C = rm.stiffness_damping(p)
+
+        def rhs(t, y):
+            q, qd = y[:23], y[23:]
+            return np.concatenate([qd, (rm.wheel_rail_forces(p, v, q, qd) - C @ qd - K @ q) / Bd])
+        tt = np.arange(1, int(round(span / 0.01)) + 1) * 0.01
+        for method, rtols in WP_RTOL.items():
+            for rtol in rtols if not quick else rtols[:1]:
+                t0 = time.process_time()
+                sol = solve_ivp(rhs, (0.0, span), y_start, method=method, rtol=rtol, atol=1e-3 * rtol, t_eval=tt)
+                cpu = time.process_time() - t0
+                err = float(np.abs(sol.y[:23].T - fine).max()) if sol.status == 0 else None
+                points.append(dict(method=method, rtol=rtol, error_m=err, cpu_ms_per_s=1e3 * cpu / span,
+                                   nfev=int(sol.nfev)))
+        paper = next(q for q in points if q["method"] == "fixed" and q["h_s"] == 1e-4)
+        ok = [q for q in points if q["method"] == "adaptive" and q["error_m"] <= paper["error_m"]]
+        best = min(ok, key=lambda q: q["cpu_ms_per_s"]) if ok else None
+        gain = paper["cpu_ms_per_s"] / best["cpu_ms_per_s"] if best else None
+        for q in points:
+            what = (f"h = {q['h_s']:g} s" if q["method"] == "fixed" else f"tolerance {q['tolerance']:g}"
+                    if q["method"] == "adaptive" else f"rtol {q['rtol']:g}")
+            e = "failed" if q.get("error_m") is None else f"{q['error_m']:.2g} m"
+            cost = f"{q['cpu_ms_per_s']:.3g} ms/s" if "cpu_ms_per_s" in q else ""
+            print(f"  {label:28s} {q['method']:8s} {what:18s} error {e:10s} {cost}")
+        print(f"  {label:28s} -> at the paper's error ({paper['error_m']:.2g} m) the adaptive step costs "
+              + (f"{gain:.2f} x less (tolerance {best['tolerance']:g})" if best else "more at every tolerance tried"))
+        out.append(dict(speed_kmh=speed, start_s=at, span_s=span, label=label, points=points,
+                        paper_error_m=paper["error_m"], paper_cpu_ms_per_s=paper["cpu_ms_per_s"],
+                        adaptive_gain_at_paper_error=gain,
+                        adaptive_best_tolerance=best["tolerance"] if best else None))
+    plot_work_precision(out, REPO / "build" / "bench" / "work_precision.png")
+    return dict(cases=out)
+
+
+def plot_work_precision(cases: list[dict], png: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8.5))
+    style = {"fixed": "o-", "adaptive": "s-", "LSODA": "^--", "Radau": "v--", "DOP853": "d--"}
+    for ax, case in zip(axes.flat, cases):
+        for method, mk in style.items():
+            pts = [q for q in case["points"] if q["method"] == method and q.get("error_m") and "cpu_ms_per_s" in q]
+            if pts:
+                ax.loglog([q["cpu_ms_per_s"] for q in pts], [q["error_m"] for q in pts], mk,
+                          label=method + (" (stepper alone)" if method in ("fixed", "adaptive") else " (scipy)"))
+        ax.axhline(case["paper_error_m"], color="grey", lw=0.8, ls=":")
+        ax.set_title(case["label"])
+        ax.set_xlabel("CPU time per simulated second, ms")
+        ax.set_ylabel("max error of q against h = 2.5 us, m")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    png.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+    print(f"  wrote {png}")
+
+
 # -------------------------------------------------------------------------------- 4. sweep ----
 def paper_sweep(duration: float) -> dict:
     section(f"4. the paper's sweep: 15 speeds 160-300 km/h, {duration:g} s each, all {os.cpu_count()} cores")
@@ -370,6 +511,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--stepper", type=Path, default=REPO / "build" / "bench" / "bench_stepper")
     ap.add_argument("--json", type=Path, default=REPO / "build" / "bench.json")
     ap.add_argument("--quick", action="store_true", help="short runs (checks that the bench works; figures are rough)")
+    ap.add_argument("--only", choices=["work_precision"], help="run this section alone (and write only it to --json)")
     a = ap.parse_args(argv)
     if not a.stepper.exists():
         raise SystemExit(f"{a.stepper} does not exist: `make bench` builds it")
@@ -381,6 +523,13 @@ def main(argv: list[str] | None = None) -> int:
           f"load average {info['load_average'][0]:.2f}")
     t0 = time.perf_counter()
     res = dict(machine=info)
+    if a.only == "work_precision":
+        res["work_precision"] = work_precision(a.stepper, repeat, a.quick)
+        res["bench_wall_s"] = time.perf_counter() - t0
+        a.json.parent.mkdir(parents=True, exist_ok=True)
+        a.json.write_text(json.dumps(res, indent=2))
+        print(f"\nwrote {a.json} ({res['bench_wall_s']:.0f} s)")
+        return 0
     res["stepper_alone"] = stepper_alone(a.stepper, duration, repeat)
     ns250 = next(s["ns_per_step"] for s in res["stepper_alone"]["speeds"] if s["speed_kmh"] == SPEED)
     res["end_to_end"] = end_to_end(duration, ns250, repeat)
@@ -388,6 +537,7 @@ def main(argv: list[str] | None = None) -> int:
     res["sweep"] = paper_sweep(duration)
     res["coupling"] = coupling(1 if a.quick else 2, (1, 2, 4) if a.quick else (1, 2, 4, 8, 16))
     res["libcosim_ssp"] = libcosim_ssp(1 if a.quick else 5)
+    res["work_precision"] = work_precision(a.stepper, repeat, a.quick)
     res["machine"]["load_average_end"] = list(os.getloadavg())
     res["bench_wall_s"] = time.perf_counter() - t0
     a.json.parent.mkdir(parents=True, exist_ok=True)

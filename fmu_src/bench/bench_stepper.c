@@ -8,7 +8,11 @@
  * modelDescription.xml (the generated FMU_VARS table), i.e. the paper's settings.
  *
  *   bench_stepper [--duration S] [--repeat N] [--speeds KMH,KMH,...] [--json FILE] [--only-optimised]
- *                 [--state FILE]
+ *                 [--state FILE] [--h S] [--tolerance TOL [--hmin S] [--span S]]
+ *
+ * --h replaces the step h of the model description. --tolerance > 0 runs the adaptive step
+ * (newmark.h: h the largest step, down to h / 2^k >= hmin, default 1e-6 s) in spans of --span
+ * seconds (default 0.01, like a communication step), optimised stepper only.
  *
  * --state reads the initial q and q' (23 + 23 numbers, SI) from FILE instead, e.g. a state from
  * the quasi-steady hunting, so that a short span can be compared with other integrators.
@@ -81,15 +85,56 @@ static double probe_ghz(void)
 #endif
 }
 
+/* the adaptive step's settings (tol 0: the fixed step) */
+typedef struct {
+    double tol, hmin, span;
+    nm_adapt *a;
+} adapt_opts;
+
+static const double *no_load(void *ctx, double tau)
+{
+    (void)ctx;
+    (void)tau;
+    return NULL;
+}
+
 typedef struct {
     double best_s;        /* best wall time of one run, s */
     double mean_it;       /* mean force iterations per step */
     double contact_frac;  /* fraction of steps with some |u_j| > d */
+    double steps, rejected; /* internal steps taken (and rejected: adaptive only) */
     double q_end[RV_NDOF];
 } run_result;
 
 /* One run of `steps` steps of stepper `which`. The steppers live in caller-provided storage so
  * that nothing is allocated here. */
+static int run_adaptive(nm_stepper *s, const bench_ctx *c, const double *q0, const double *qd0, double h,
+                        double eps, int maxit, double duration, const adapt_opts *ad, run_result *out)
+{
+    int dep[RV_NDOF];
+    const int ndep = rv_force_dependencies(&c->m, dep);
+    void *ctx = (void *)c;
+    if (nm_init(s, RV_NDOF, RV_NF, c->m.Bdiag, c->m.C, c->m.K, dep, ndep) || nm_set_step(s, h) ||
+        nm_start(s, q0, qd0, NULL, force, ctx) || nm_adapt_init(ad->a, s, ad->tol, h, ad->hmin))
+        return -1;
+    const nm_adapt_io io = {force, no_load, NULL, ctx};
+    const long spans = (long)floor(duration / ad->span + 0.5);
+    const double t0 = now_s();
+    for (long k = 0; k < spans; k++) {
+        double done;
+        const int rc = nm_adapt_advance(ad->a, s, ad->span, &io, eps, maxit, &done);
+        if (rc < 0) return rc;
+    }
+    const double dt = now_s() - t0;
+    if (dt < out->best_s) out->best_s = dt;
+    out->mean_it = s->iterations_total / s->steps;
+    out->contact_frac = NAN;
+    out->steps = s->steps;
+    out->rejected = ad->a->rejected;
+    memcpy(out->q_end, s->q, sizeof out->q_end);
+    return 0;
+}
+
 static int run_once(int which, nm_stepper *s, nmd_stepper *sd, const bench_ctx *c, const double *q0,
                     const double *qd0, double h, double eps, int maxit, long steps, run_result *out)
 {
@@ -125,6 +170,8 @@ static int run_once(int which, nm_stepper *s, nmd_stepper *sd, const bench_ctx *
     if (dt < out->best_s) out->best_s = dt;
     out->mean_it = which == DENSE ? sd->iterations_total / sd->steps : s->iterations_total / s->steps;
     out->contact_frac = (double)contact / (double)steps;
+    out->steps = (double)steps;
+    out->rejected = 0.0;
     memcpy(out->q_end, q, sizeof out->q_end);
     return 0;
 }
@@ -141,12 +188,19 @@ int main(int argc, char **argv)
     double duration = 60.0, speeds[16] = {200.0, 250.0};
     int repeat = 3, nspeeds = 2, only_opt = 0;
     const char *json = NULL, *state = NULL;
+    double h_opt = 0.0;
+    static nm_adapt pool; /* static storage only for size, as below */
+    adapt_opts ad = {0.0, 1e-6, 0.01, &pool};
     for (int a = 1; a < argc; a++) {
         if (!strcmp(argv[a], "--duration") && a + 1 < argc) duration = atof(argv[++a]);
         else if (!strcmp(argv[a], "--repeat") && a + 1 < argc) repeat = atoi(argv[++a]);
         else if (!strcmp(argv[a], "--json") && a + 1 < argc) json = argv[++a];
         else if (!strcmp(argv[a], "--only-optimised")) only_opt = 1; /* e.g. under callgrind */
         else if (!strcmp(argv[a], "--state") && a + 1 < argc) state = argv[++a];
+        else if (!strcmp(argv[a], "--h") && a + 1 < argc) h_opt = atof(argv[++a]);
+        else if (!strcmp(argv[a], "--tolerance") && a + 1 < argc) ad.tol = atof(argv[++a]);
+        else if (!strcmp(argv[a], "--hmin") && a + 1 < argc) ad.hmin = atof(argv[++a]);
+        else if (!strcmp(argv[a], "--span") && a + 1 < argc) ad.span = atof(argv[++a]);
         else if (!strcmp(argv[a], "--speeds") && a + 1 < argc) {
             char *p = argv[++a];
             nspeeds = 0;
@@ -155,15 +209,16 @@ int main(int argc, char **argv)
                 if (*p == ',') p++;
             }
         } else {
-            fprintf(stderr, "usage: %s [--duration S] [--repeat N] [--speeds KMH,...] [--json FILE] [--only-optimised] [--state FILE]\n", argv[0]);
+            fprintf(stderr, "usage: %s [--duration S] [--repeat N] [--speeds KMH,...] [--json FILE] [--only-optimised] [--state FILE] [--h S] [--tolerance TOL [--hmin S] [--span S]]\n", argv[0]);
             return 2;
         }
     }
-    if (!(duration > 0.0) || repeat < 1 || nspeeds < 1) { fprintf(stderr, "bad arguments\n"); return 2; }
+    if (!(duration > 0.0) || repeat < 1 || nspeeds < 1 || ad.tol < 0.0 || !(ad.span > 0.0)) { fprintf(stderr, "bad arguments\n"); return 2; }
+    if (ad.tol > 0.0) only_opt = 1;
 
     double val[N_VARS];
     for (int k = 0; k < N_VARS; k++) val[k] = FMU_VARS[k].start;
-    const double h = val[VR_h], eps = val[VR_epsilon];
+    const double h = h_opt > 0.0 ? h_opt : val[VR_h], eps = val[VR_epsilon];
     const int maxit = (int)val[VR_maxIterations];
     double q0[RV_NDOF], qd0[RV_NDOF];
     for (int i = 0; i < RV_NDOF; i++) { q0[i] = val[VR_q_start(i + 1)]; qd0[i] = val[VR_qd_start(i + 1)]; }
@@ -203,13 +258,17 @@ int main(int argc, char **argv)
         for (int w = 0; w < NVARIANTS; w++) r[w].best_s = INFINITY;
         for (int k = 0; k < repeat; k++) /* interleaved, so that all see the same machine load */
             for (int which = 0; which < nvar; which++) {
-                const int rc = run_once(which, &s, &sd, &c, q0, qd0, h, eps, maxit, steps, &r[which]);
+                const int rc = ad.tol > 0.0 ? run_adaptive(&s, &c, q0, qd0, h, eps, maxit, duration, &ad, &r[which])
+                                            : run_once(which, &s, &sd, &c, q0, qd0, h, eps, maxit, steps, &r[which]);
                 if (rc) { fprintf(stderr, "stepper %s failed (%d) at %g km/h\n", VARIANT[which], rc, speeds[sp]); return 1; }
             }
         for (int which = 0; which < nvar; which++)
             printf("%8.0f  %-9s %10.1f %12.0f %10.3f %8.2f%%\n", speeds[sp], VARIANT[which],
-                   1e9 * r[which].best_s / (double)steps, duration / r[which].best_s, r[which].mean_it,
+                   1e9 * r[which].best_s / r[which].steps, duration / r[which].best_s, r[which].mean_it,
                    100.0 * r[which].contact_frac);
+        if (ad.tol > 0.0)
+            printf("%8s  adaptive: tolerance %g, h %g s down to >= %g s, spans of %g s: %.0f steps (%.0f rejected)\n", "",
+                   ad.tol, h, ad.hmin, ad.span, r[0].steps, r[0].rejected);
         double dq[NVARIANTS] = {0};
         for (int w = 1; w < nvar; w++)
             for (int i = 0; i < RV_NDOF; i++) dq[w] = fmax(dq[w], fabs(r[0].q_end[i] - r[w].q_end[i]));
@@ -218,14 +277,18 @@ int main(int argc, char **argv)
                    "", r[LOOPS].best_s / r[0].best_s, dq[LOOPS], r[DENSE].best_s / r[0].best_s, dq[DENSE]);
         if (js) {
             fprintf(js, "    {\"speed_kmh\": %.17g, \"ns_per_step\": %.6g, \"realtime_factor\": %.6g, "
-                        "\"mean_iterations\": %.6g, \"contact_fraction\": %.6g", speeds[sp],
-                    1e9 * r[0].best_s / (double)steps, duration / r[0].best_s, r[0].mean_it, r[0].contact_frac);
+                        "\"mean_iterations\": %.6g, \"steps\": %.17g, \"rejected_steps\": %.17g, \"tolerance\": %.17g, "
+                        "\"h_s\": %.17g", speeds[sp], 1e9 * r[0].best_s / r[0].steps, duration / r[0].best_s, r[0].mean_it,
+                    r[0].steps, r[0].rejected, ad.tol, h);
+            if (isfinite(r[0].contact_frac)) fprintf(js, ", \"contact_fraction\": %.6g", r[0].contact_frac);
+            fprintf(js, ", \"q_end\": [");
+            for (int i = 0; i < RV_NDOF; i++) fprintf(js, "%.17g%s", r[0].q_end[i], i + 1 < RV_NDOF ? ", " : "]");
             if (!only_opt)
                 fprintf(js, ", \"loops_ns_per_step\": %.6g, \"speedup_vs_loops\": %.6g, \"max_abs_state_difference_loops\": %.6g"
                             ", \"dense_ns_per_step\": %.6g, \"dense_mean_iterations\": %.6g, "
                             "\"speedup_vs_dense\": %.6g, \"max_abs_state_difference\": %.6g",
-                        1e9 * r[LOOPS].best_s / (double)steps, r[LOOPS].best_s / r[0].best_s, dq[LOOPS],
-                        1e9 * r[DENSE].best_s / (double)steps, r[DENSE].mean_it, r[DENSE].best_s / r[0].best_s, dq[DENSE]);
+                        1e9 * r[LOOPS].best_s / r[LOOPS].steps, r[LOOPS].best_s / r[0].best_s, dq[LOOPS],
+                        1e9 * r[DENSE].best_s / r[DENSE].steps, r[DENSE].mean_it, r[DENSE].best_s / r[0].best_s, dq[DENSE]);
             fprintf(js, "}%s\n", sp + 1 < nspeeds ? "," : "");
         }
     }

@@ -195,10 +195,13 @@ static const char *type_name(fmu_type t)
     return t == FMU_REAL ? "Real" : t == FMU_INTEGER ? "Integer" : "Boolean";
 }
 
+/* 1 if vr names a variable (the model description may leave references unused: FMU_UNUSED) */
+static int known_vr(fmi2ValueReference vr) { return vr < N_VARS && FMU_VARS[vr].type != FMU_UNUSED; }
+
 /* Why `value` may not be given to variable vr now (NULL if it may). */
 static const char *set_refusal(const fmu_instance *in, fmi2ValueReference vr, fmu_type t, double value)
 {
-    if (vr >= N_VARS) return "unknown value reference";
+    if (!known_vr(vr)) return "unknown value reference";
     const fmu_var *v = &FMU_VARS[vr];
     if (v->type != t) return "wrong type";
     const unsigned fsm = in->s.fsm;
@@ -242,7 +245,7 @@ static fmi2Status set_values(fmu_instance *in, const char *fn, const fmi2ValueRe
     for (size_t k = 0; k < nvr; k++) {
         const char *why = set_refusal(in, vr[k], t, values[k]);
         if (why) {
-            if (vr[k] >= N_VARS) return fail(in, "%s: value reference %u: %s", fn, (unsigned)vr[k], why);
+            if (!known_vr(vr[k])) return fail(in, "%s: value reference %u: %s", fn, (unsigned)vr[k], why);
             const fmu_var *v = &FMU_VARS[vr[k]];
             if (v->has_min || v->has_max)
                 return fail(in, "%s: %s = %g refused: %s (range [%g, %g])", fn, v->name, values[k], why,
@@ -287,7 +290,7 @@ static fmi2Status get_check(fmu_instance *in, const char *fn, const fmi2ValueRef
 {
     if (nvr > 0 && (!vr || !values)) return fail(in, "%s: NULL array with nvr = %zu", fn, nvr);
     for (size_t k = 0; k < nvr; k++) {
-        if (vr[k] >= N_VARS) return fail(in, "%s: unknown value reference %u", fn, (unsigned)vr[k]);
+        if (!known_vr(vr[k])) return fail(in, "%s: unknown value reference %u", fn, (unsigned)vr[k]);
         if (FMU_VARS[vr[k]].type != t)
             return fail(in, "%s: %s is of type %s", fn, FMU_VARS[vr[k]].name, type_name(FMU_VARS[vr[k]].type));
     }
@@ -719,7 +722,7 @@ fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference
         return fail(in, "fmi2SetRealInputDerivatives: not supported (canInterpolateInputs=false)");
     if (nvr > 0 && (!vr || !order || !value)) return fail(in, "fmi2SetRealInputDerivatives: NULL array with nvr = %zu", nvr);
     for (size_t k = 0; k < nvr; k++) {
-        if (vr[k] >= N_VARS) return fail(in, "fmi2SetRealInputDerivatives: unknown value reference %u", (unsigned)vr[k]);
+        if (!known_vr(vr[k])) return fail(in, "fmi2SetRealInputDerivatives: unknown value reference %u", (unsigned)vr[k]);
         const char *name = FMU_VARS[vr[k]].name, *why = derivative_refusal(vr[k]);
         if (why) return fail(in, "fmi2SetRealInputDerivatives: %s: %s", name, why);
         if (order[k] != 1)
@@ -740,7 +743,7 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
         return fail(in, "fmi2GetRealOutputDerivatives: not supported (maxOutputDerivativeOrder=0)");
     if (nvr > 0 && (!vr || !order || !value)) return fail(in, "fmi2GetRealOutputDerivatives: NULL array with nvr = %zu", nvr);
     for (size_t k = 0; k < nvr; k++) {
-        if (vr[k] >= N_VARS) return fail(in, "fmi2GetRealOutputDerivatives: unknown value reference %u", (unsigned)vr[k]);
+        if (!known_vr(vr[k])) return fail(in, "fmi2GetRealOutputDerivatives: unknown value reference %u", (unsigned)vr[k]);
         const fmu_var *v = &FMU_VARS[vr[k]];
         if (v->causality != FMU_OUTPUT || v->type != FMU_REAL)
             return fail(in, "fmi2GetRealOutputDerivatives: %s is not a Real output", v->name);
