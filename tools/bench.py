@@ -225,7 +225,7 @@ def baselines(exe: Path, at: float, span: float, repeat: int) -> dict:
 
 # ---------------------------------------------------------------------- 7. work precision ----
 WP_FIXED_H = (1e-4, 2e-4, 5e-4, 1e-3)                 # s; 1e-4 is the paper's
-WP_TOLERANCES = (1e-8, 1e-9, 1e-10, 1e-11, 1e-12)     # m or rad (the adaptive step's estimate)
+WP_TOLERANCES = (1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13)   # m or rad (the adaptive step's estimate)
 WP_HMAX = 2e-3                                        # s, the adaptive step's largest
 WP_RTOL = {"LSODA": (1e-5, 1e-7, 1e-9), "Radau": (1e-5, 1e-7), "DOP853": (1e-5, 1e-7, 1e-9)}
 
@@ -303,7 +303,7 @@ def work_precision(exe: Path, repeat: int, quick: bool) -> dict:
         def rhs(t, y):
             q, qd = y[:23], y[23:]
             return np.concatenate([qd, (rm.wheel_rail_forces(p, v, q, qd) - C @ qd - K @ q) / Bd])
-        tt = np.arange(1, int(round(span / 0.01)) + 1) * 0.01
+        tt = np.arange(0, int(round(span / 0.01)) + 1) * 0.01       # the samples simulate returns, t = 0 included
         for method, rtols in WP_RTOL.items():
             for rtol in rtols if not quick else rtols[:1]:
                 t0 = time.process_time()
