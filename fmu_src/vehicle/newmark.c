@@ -596,7 +596,10 @@ int nm_adapt_advance(nm_adapt *a, nm_stepper *s, double span, const nm_adapt_io 
         double est = INFINITY;
         if (rc >= 0) { /* est = h^2/12 max |q''_{n+1} - q''_n| */
             double dmax = 0.0;
-            for (int i = 0; i < s->n; i++) dmax = fmax(dmax, fabs(s->qdd[i] - z.qdd[i]));
+            for (int i = 0; i < s->n; i++) { /* not fmax: a libm call per coordinate */
+                const double dd = fabs(s->qdd[i] - z.qdd[i]);
+                dmax = dd > dmax ? dd : dmax;
+            }
             est = s->h * s->h / 12.0 * dmax;
         }
         if (rc < 0 || (est > a->tol && k < a->kmax)) {
