@@ -263,6 +263,9 @@ def work_precision(exe: Path, repeat: int, quick: bool) -> dict:
                          start_values={**sv, **extra})
             return np.column_stack([r[n] for n in Q])
         fine = fmu_q(h=2.5e-6, epsilon=1e-5, maxIterations=1000)
+        # the reference's own error, as far as halving its step shows it: no point can be judged below
+        floor = float(np.abs(fmu_q(h=5e-6, epsilon=1e-5, maxIterations=1000) - fine).max())
+        print(f"  {label:28s} reference h = 2.5 us against 5 us: {floor:.2g} m (the diagram's floor)")
         state_args: list[str] = []
         tmp = None
         if y0 is not None:
@@ -324,7 +327,7 @@ def work_precision(exe: Path, repeat: int, quick: bool) -> dict:
             print(f"  {label:28s} {q['method']:8s} {what:18s} error {e:10s} {cost}")
         print(f"  {label:28s} -> at the paper's error ({paper['error_m']:.2g} m) the adaptive step costs "
               + (f"{gain:.2f} x less (tolerance {best['tolerance']:g})" if best else "more at every tolerance tried"))
-        out.append(dict(speed_kmh=speed, start_s=at, span_s=span, label=label, points=points,
+        out.append(dict(speed_kmh=speed, start_s=at, span_s=span, label=label, points=points, reference_floor_m=floor,
                         paper_error_m=paper["error_m"], paper_cpu_ms_per_s=paper["cpu_ms_per_s"],
                         adaptive_gain_at_paper_error=gain,
                         adaptive_best_tolerance=best["tolerance"] if best else None))
@@ -344,7 +347,8 @@ def plot_work_precision(cases: list[dict], png: Path) -> None:
             if pts:
                 ax.loglog([q["cpu_ms_per_s"] for q in pts], [q["error_m"] for q in pts], mk,
                           label=method + (" (stepper alone)" if method in ("fixed", "adaptive") else " (scipy)"))
-        ax.axhline(case["paper_error_m"], color="grey", lw=0.8, ls=":")
+        ax.axhline(case["paper_error_m"], color="grey", lw=0.8, ls=":", label="the paper's h = 0.1 ms")
+        ax.axhline(case["reference_floor_m"], color="red", lw=0.8, ls="-.", label="reference: 2.5 us vs 5 us")
         ax.set_title(case["label"])
         ax.set_xlabel("CPU time per simulated second, ms")
         ax.set_ylabel("max error of q against h = 2.5 us, m")
