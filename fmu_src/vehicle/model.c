@@ -303,14 +303,7 @@ fmi2Status model_do_step(fmu_instance *in, double H)
             return fmi2Discard;
         }
         d->distance += d->p.v * hs;
-        /* flags tracked whether or not events are logged: the state must not depend on logging */
-        for (int j = 0; j < RV_NW; j++) {
-            const int c = fabs(d->s.q[2 * j] - d->rail[j].y) > d->p.d;
-            if (events && c != d->in_contact[j])
-                fmu_log(in, fmi2OK, FMU_LOG_EVENTS, "t = %.6f s: flange contact of wheelset %d %s", t0 + (double)(k + 1) * hs,
-                        j + 1, c ? "begins" : "ends");
-            d->in_contact[j] = c;
-        }
+        track_contacts(in, t0 + (double)(k + 1) * hs, events);
     }
     in->s.time = t0 + H;
     update_outputs(in);
