@@ -11,6 +11,7 @@ as long as it is a multiple of h, hMin bounds the step, and bad values are refus
 from __future__ import annotations
 
 import math
+import struct
 
 import numpy as np
 import pytest
@@ -168,3 +169,28 @@ def test_tolerance_is_fixed_after_initialization(vehicle):
     s = start(vehicle, h=1e-3, tolerance=1e-9)
     assert s.set("tolerance", 1e-6) == F.ERROR
     assert s.get("tolerance") == 1e-9
+
+
+@pytest.mark.parametrize("field, offset, fmt, value", [
+    ("level", 20, "<i", 99), ("loaded", 24, "<i", 10), ("tick", 32, "<q", -1),
+    ("pool[0].h", 64, "<d", 3e-3), ("pool[0].L.row[n]", 64 + 40 + 23 * 4, "<i", 10**6)])
+def test_forged_controller_state_refused(vehicle, field, offset, fmt, value):
+    """A deserialized state whose controller or factor pool is out of range (with a valid checksum)
+    is refused, so that no index the step follows can leave its array (nm_adapt layout: tol, hmax,
+    kmax, level, loaded, tick, h_last, accepted, rejected, pool[])."""
+    s = start(vehicle, h=2e-3, tolerance=1e-11)
+    assert s.do_step(0.0, 0.01) == F.OK
+    _, state = s.get_state()
+    st, data = s.serialize(state)
+    s.free_state(state)
+    at = data.find(struct.pack("<dd", 1e-11, 2e-3))
+    assert at > 0 and data.find(struct.pack("<dd", 1e-11, 2e-3), at + 1) < 0   # the controller's, once
+    forged = bytearray(data)
+    n = struct.calcsize(fmt)
+    forged[at + offset:at + offset + n] = struct.pack(fmt, value)
+    v = vehicle.instantiate(name="victim")
+    st, new = v.deserialize(bytes(F.with_checksum(forged)))
+    assert st == F.ERROR and not new, field
+    st, new = v.deserialize(data)                                            # the genuine one still loads
+    assert st == F.OK
+    v.free_state(new)
