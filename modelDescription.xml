@@ -183,7 +183,7 @@
     <!-- 42 --><ScalarVariable name="x_0" valueReference="41" causality="parameter" variability="fixed" description="position of the body centre along the track at t = 0">
       <Real declaredType="Length" start="0.0"/>
     </ScalarVariable>
-    <!-- 43 --><ScalarVariable name="h" valueReference="42" causality="parameter" variability="fixed" description="internal Newmark step (upper bound; sub-steps are equal within a communication step)">
+    <!-- 43 --><ScalarVariable name="h" valueReference="42" causality="parameter" variability="fixed" description="internal Newmark step (upper bound; sub-steps are equal within a communication step; with tolerance &gt; 0 the largest adaptive step)">
       <Real declaredType="Time" start="0.0001" min="0" max="0.01"/>
     </ScalarVariable>
     <!-- 44 --><ScalarVariable name="lambda" valueReference="43" causality="parameter" variability="tunable" description="friction smoothing speed of eq. 6">
@@ -801,6 +801,21 @@
     <!-- 248 --><ScalarVariable name="maxFlangeForce" valueReference="332" causality="output" variability="discrete" description="largest flange force P_h1, P_h2 of any wheel at any internal step since the start">
       <Real declaredType="Force"/>
     </ScalarVariable>
+    <!-- 249 --><ScalarVariable name="tolerance" valueReference="300" causality="parameter" variability="fixed" description="local error tolerance of the adaptive step (max over q of h^2/12 |q''_{n+1} - q''_n|, m, or rad for the angles); 0: the paper's fixed step h">
+      <Real declaredType="Length" start="0.0" min="0"/>
+    </ScalarVariable>
+    <!-- 250 --><ScalarVariable name="hMin" valueReference="301" causality="parameter" variability="fixed" description="smallest adaptive step (used with tolerance &gt; 0; the steps are h / 2^k, k at most 9, none below hMin)">
+      <Real declaredType="Time" start="1e-06" min="0" max="0.01"/>
+    </ScalarVariable>
+    <!-- 251 --><ScalarVariable name="stepSize" valueReference="302" causality="output" variability="discrete" description="size of the last internal step">
+      <Real declaredType="Time"/>
+    </ScalarVariable>
+    <!-- 252 --><ScalarVariable name="steps" valueReference="303" causality="output" variability="discrete" description="internal steps taken since the start (accepted ones)">
+      <Real declaredType="Factor"/>
+    </ScalarVariable>
+    <!-- 253 --><ScalarVariable name="rejectedSteps" valueReference="304" causality="output" variability="discrete" description="internal steps the adaptive step rejected and repeated smaller since the start">
+      <Real declaredType="Factor"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <!-- dependencies: the inputs whose values at a communication point each output follows at once,
@@ -945,6 +960,9 @@
       <Unknown index="246" dependencies="105"/>
       <Unknown index="247" dependencies=""/>
       <Unknown index="248" dependencies=""/>
+      <Unknown index="251" dependencies=""/>
+      <Unknown index="252" dependencies=""/>
+      <Unknown index="253" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="109"/>
@@ -1080,6 +1098,9 @@
       <Unknown index="246"/>
       <Unknown index="247"/>
       <Unknown index="248"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
