@@ -227,10 +227,10 @@ def test_a_value_reference_left_free_is_refused_by_get_and_set_naming_it(fmu):
     s = started(fmu)
     before = s.all_reals()
     assert s.get_real([free[0]])[0] == F.ERROR
-    assert f"unused value reference {free[0]}" in s.messages()[-1]
+    assert f"value reference {free[0]}" in s.messages()[-1] and "unknown" in s.messages()[-1]
     s2 = started(fmu)
     assert s2.set_real([free[-1]], [1.0]) == F.ERROR
-    assert f"unused value reference {free[-1]}" in s2.messages()[-1]
+    assert f"value reference {free[-1]}" in s2.messages()[-1] and "unknown" in s2.messages()[-1]
     assert np.array_equal(np.asarray(s2.all_reals()).view(np.uint64), np.asarray(before).view(np.uint64))
 
 
