@@ -74,6 +74,97 @@ def test_sweep_resumes_after_kill_without_losing_or_duplicating_rows(tmp_path, v
     assert again.returncode == 0 and _data_lines(csv_path) == after
 
 
+def _children(pid: int) -> list[int]:
+    """Live (not zombie) processes whose parent is `pid` (Linux /proc)."""
+    out = []
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                stat = (d / "stat").read_text()
+            except OSError:
+                continue
+            state, ppid = stat[stat.rindex(")") + 2:].split()[:2]
+            if int(ppid) == pid and state != "Z":
+                out.append(int(d.name))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return False
+    return stat[stat.rindex(")") + 2] != "Z"
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+@pytest.mark.parametrize("signals, code", [((signal.SIGINT, signal.SIGINT), 130), ((signal.SIGTERM,), 143)],
+                         ids=["sigint-twice", "sigterm"])
+def test_signal_to_the_main_process_ends_the_sweep_and_its_workers(tmp_path, vehicle_fmu, signals, code):
+    """As a batch system does: the signal goes to the sweeping process alone, once the first row is
+    written (a second SIGINT right after the first, as an impatient user sends). The sweep exits
+    within seconds with 128 + the signal, keeps its rows, leaves no worker running and no leaked
+    semaphore, and the same command then finishes the rest."""
+    out = tmp_path / "sweep"
+    args = _cli("sweep", "--from", "160", "--to", "300", "--step", "20", "--duration", "20", "--out", str(out),
+                "--workers", "2", "--no-progress")
+    proc = subprocess.Popen(args, env=_env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    csv_path = out / CSV_NAME
+    deadline = time.monotonic() + 90
+    try:
+        while len(_data_lines(csv_path)) < 1:
+            assert proc.poll() is None, f"the sweep ended before it could be interrupted: {proc.stderr.read()!r}"
+            assert time.monotonic() < deadline, "the sweep wrote no row within 90 s"
+            time.sleep(0.01)
+        workers = _children(proc.pid)
+        t0 = time.monotonic()
+        for k, sig in enumerate(signals):
+            if k:
+                time.sleep(0.02)
+            os.kill(proc.pid, sig)
+        _, err = proc.communicate(timeout=15)
+        took = time.monotonic() - t0
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    assert proc.returncode == code, err
+    assert took < 10, f"took {took:.1f} s to stop"
+    assert "resume" in err and "Traceback" not in err and "leaked" not in err, err
+    assert len(workers) >= 2                          # the pool was running (plus the resource tracker)
+    deadline = time.monotonic() + 5
+    while any(_alive(w) for w in workers) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not [w for w in workers if _alive(w)], "worker processes left running"
+    before = _data_lines(csv_path)
+    assert 1 <= len(before) < 8
+
+    done = subprocess.run(args, env=_env(), capture_output=True, text=True, timeout=180)
+    assert done.returncode == 0, done.stderr
+    after = _data_lines(csv_path)
+    assert after[:len(before)] == before
+    assert sorted(float(r["speed_kmh"]) for r in read_rows(csv_path)[1]) == [160.0 + 20 * k for k in range(8)]
+
+
+def test_unguarded_script_is_refused_with_what_to_do(tmp_path, vehicle_fmu):
+    """A script that calls sweep() at its top level, without the __main__ guard, would be run again
+    by each spawned worker: refused before any worker starts, naming the guard; the same script
+    with the guard runs."""
+    body = (f"from railfmu.analyses.sweep import sweep\n"
+            f"rows = sweep([250.0], {str(tmp_path / 'out')!r}, duration=1.0, window=0.5, workers=1, "
+            f"fmu={str(vehicle_fmu)!r}, progress=False)\nprint(len(rows))\n")
+    bad = tmp_path / "unguarded.py"
+    bad.write_text(body)
+    r = subprocess.run([sys.executable, str(bad)], env=_env(), capture_output=True, text=True, timeout=120)
+    assert r.returncode != 0 and 'if __name__ == "__main__":' in r.stderr and "unguarded.py:2" in r.stderr
+    assert not (tmp_path / "out").exists()
+    good = tmp_path / "guarded.py"
+    good.write_text('if __name__ == "__main__":\n' + "".join("    " + line + "\n" for line in body.splitlines()))
+    r = subprocess.run([sys.executable, str(good)], env=_env(), capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and r.stdout.strip() == "1", r.stderr
+
+
 def test_partly_written_line_is_dropped_and_its_case_rerun(tmp_path, vehicle_fmu):
     out = tmp_path / "s"
     full = sweep([220.0, 250.0], out, duration=2.0, window=1.0, workers=1, fmu=vehicle_fmu, progress=False)

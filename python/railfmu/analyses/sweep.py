@@ -12,6 +12,15 @@ case, incrementally, to ``DIR/sweep.csv``.
   refused rather than mixed (railfmu.analyses.sweep_table).
 - A case that raises is recorded with its error (column ``error``) and does not stop the others;
   ``retry_failed`` runs such cases again.
+- SIGINT or SIGTERM to the sweeping process (Ctrl-C, a batch system's stop) ends the sweep at
+  once: the workers are terminated (their unfinished cases run again on resume), the finished
+  rows stay, and :class:`SweepInterrupted` carries the signal number (the CLI exits 128 + it).
+  Further signals during that clean-up are ignored, so that no worker is left behind. The workers
+  ignore SIGINT themselves (a terminal's Ctrl-C reaches the whole process group; the main process
+  decides) and, on Linux, die with the main process if it is killed outright.
+- The local pool runs on the "spawn" start method, which imports the calling script again in every
+  worker: a script must call :func:`sweep` under ``if __name__ == "__main__":``. An unguarded call
+  is detected before any worker starts (:class:`UnguardedMainError`, saying what to do).
 
 - On irregular track (``track="low"`` or ``"high"``: the German high-speed spectra of the Track
   FMU) every case is also run for every seed of ``seeds``: the vehicle is co-simulated with a
@@ -24,16 +33,22 @@ quasi-steady state). Column units are in their names (mm, Hz, kN, s); speeds in 
 """
 from __future__ import annotations
 
+import ast
+import ctypes
 import hashlib
 import itertools
 import multiprocessing
 import os
+import signal
+import sys
 import tempfile
+import threading
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
+from contextlib import contextmanager
 from pathlib import Path
-from typing import Mapping, Sequence
+from typing import Iterator, Mapping, Sequence
 
 import numpy as np
 
@@ -150,6 +165,90 @@ class SweepIncomplete(RuntimeError):
     """Some cases did not finish because a worker was lost; rerunning the sweep resumes them."""
 
 
+class SweepInterrupted(KeyboardInterrupt):
+    """The sweep was stopped by a signal (SIGINT or SIGTERM, number `signum`) after its workers
+    were ended; the finished rows are in `csv_path` and rerunning the sweep resumes the rest.
+    A KeyboardInterrupt, so that code which catches Exception does not swallow it."""
+
+    def __init__(self, signum: int, csv_path: Path):
+        self.signum = int(signum)
+        self.csv_path = Path(csv_path)
+        super().__init__(f"interrupted by {signal.Signals(self.signum).name}; the finished rows are in "
+                         f"{self.csv_path}: run the same sweep again to resume")
+
+
+class UnguardedMainError(RuntimeError):
+    """sweep() was called at the top level of a script without an ``if __name__ == "__main__":``
+    guard; the worker processes (start method "spawn") would import the script and run it again."""
+
+
+def _unguarded_script_call() -> str | None:
+    """The file and line of the calling script's top-level statement when it calls sweep() outside
+    an ``if __name__ == "__main__":`` block, else None (also when the script cannot be read).
+    Only a script run as __main__ from a file matters: the spawn workers re-import exactly that."""
+    frame = sys._getframe(1)
+    while frame is not None:
+        g = frame.f_globals
+        if frame.f_code.co_name == "<module>" and g.get("__name__") == "__main__" and g.get("__file__"):
+            break
+        frame = frame.f_back
+    if frame is None:
+        return None
+    path, line = frame.f_globals["__file__"], frame.f_lineno
+    if os.path.basename(path) == "__main__.py":
+        return None                  # multiprocessing does not re-run a package's __main__.py
+    try:
+        tree = ast.parse(Path(path).read_text(), filename=path)
+    except (OSError, SyntaxError, ValueError):
+        return None
+
+    def is_main_guard(node: ast.stmt) -> bool:
+        t = node.test if isinstance(node, ast.If) else None
+        if not (isinstance(t, ast.Compare) and len(t.ops) == 1 and isinstance(t.ops[0], ast.Eq)):
+            return False
+        sides = [t.left, t.comparators[0]]
+        return (any(isinstance(x, ast.Name) and x.id == "__name__" for x in sides)
+                and any(isinstance(x, ast.Constant) and x.value == "__main__" for x in sides))
+
+    for node in tree.body:
+        if node.lineno <= line <= (node.end_lineno or node.lineno):
+            if is_main_guard(node) and any(b.lineno <= line <= (b.end_lineno or b.lineno) for b in node.body):
+                return None
+            return f"{path}:{line}"
+    return None
+
+
+class _SignalStop:
+    """SIGINT and SIGTERM handlers for the duration of a sweep (main thread only): the first
+    signal raises KeyboardInterrupt where the main thread is, later ones are only counted, so
+    that the clean-up after the first (ending the workers) cannot itself be interrupted."""
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+    def __init__(self) -> None:
+        self.signum: int | None = None
+        self._previous: dict[int, object] = {}
+
+    def _handler(self, signum: int, frame) -> None:
+        if self.signum is None:
+            self.signum = signum
+            raise KeyboardInterrupt
+        # a second Ctrl-C while the workers are being ended: ignored, the clean-up finishes
+
+    @contextmanager
+    def installed(self) -> Iterator["_SignalStop"]:
+        if threading.current_thread() is not threading.main_thread():
+            yield self               # signals are delivered to the main thread only
+            return
+        for s in self.SIGNALS:
+            self._previous[s] = signal.signal(s, self._handler)
+        try:
+            yield self
+        finally:
+            for s, h in self._previous.items():
+                signal.signal(s, h)
+
+
 def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
           sets: Mapping[str, float | Sequence[float]] | None = None, workers: int | None = None,
           scheduler: str | None = None, window: float = 10.0, output_interval: float = 0.01,
@@ -192,6 +291,12 @@ def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
                              f"{output_interval} s", "window")
     if workers is not None:
         positive_int("workers", workers)
+    where = None if scheduler else _unguarded_script_call()
+    if where:
+        raise UnguardedMainError(
+            f"sweep() is called at the top level of the script ({where}): its worker processes import the script "
+            "again and would run the sweep once more each. Put the call under 'if __name__ == \"__main__\":' "
+            "(README, 'Speed sweeps').")
     speeds = speeds_kmh_checked(speeds_kmh)
     path = resolve(fmu)
     if track is not None and not (path.parent / "Track.fmu").exists():
@@ -213,17 +318,24 @@ def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
         from tqdm import tqdm        # optional display, imported only when a bar is shown
         bar = tqdm(total=len(cases), initial=len(cases) - len(todo), unit="case", desc="sweep")
     lost = 0
+    stop = _SignalStop()
     try:
-        with open(out / CSV_NAME, "a", newline="") as f:
+        with stop.installed(), open(out / CSV_NAME, "a", newline="") as f:
             if todo:
                 runner = _run_dask if scheduler else _run_pool
-                for row in runner(todo, settings, path, workers if not scheduler else scheduler):
-                    if row is None:
-                        lost += 1
-                    else:
-                        append_row(f, header, row)
-                    if bar is not None:
-                        bar.update(1)
+                rows = runner(todo, settings, path, workers if not scheduler else scheduler)
+                try:
+                    for row in rows:
+                        if row is None:
+                            lost += 1
+                        else:
+                            append_row(f, header, row)
+                        if bar is not None:
+                            bar.update(1)
+                finally:
+                    rows.close()      # ends the workers now, whatever stopped the loop
+    except KeyboardInterrupt:
+        raise SweepInterrupted(stop.signum or signal.SIGINT, out / CSV_NAME) from None
     finally:
         if bar is not None:
             bar.close()
@@ -233,11 +345,43 @@ def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
     return read_sweep(out / CSV_NAME)
 
 
+def _worker_init() -> None:
+    """Set up a pool worker: SIGINT ignored (the main process ends the pool), and on Linux a
+    SIGKILL when the main process dies, so that a killed sweep leaves no worker running."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if sys.platform.startswith("linux"):
+        try:
+            PR_SET_PDEATHSIG = 1
+            ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0)
+        except (OSError, AttributeError):   # no prctl: the main process's clean-up still ends the pool
+            pass
+        if os.getppid() == 1:               # the parent died before prctl took effect
+            os._exit(1)
+
+
+def _end_workers(procs: Sequence[multiprocessing.process.BaseProcess], grace: float = 2.0) -> None:
+    """Terminate the pool's worker processes (SIGTERM, then SIGKILL after `grace` s) and reap them."""
+    for p in procs:
+        if p.is_alive():
+            p.terminate()
+    deadline = time.monotonic() + grace
+    for p in procs:
+        p.join(max(0.0, deadline - time.monotonic()))
+    for p in procs:
+        if p.is_alive():
+            p.kill()
+            p.join(5.0)
+
+
 def _run_pool(todo: list[dict], settings: dict, path: Path, workers: int | None):
     """Yield the rows of `todo` as a local process pool finishes them (None for a case lost with
-    a crashed worker)."""
+    a crashed worker). Closed early (an interruption), it ends the workers at once: the cases they
+    were running are not waited for."""
     n = min(workers or os.cpu_count() or 1, len(todo))
-    ex = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"))
+    before = set(multiprocessing.active_children())
+    ex = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"),
+                             initializer=_worker_init)
+    finished = False
     try:
         futs = [ex.submit(run_case, c, settings, str(path)) for c in todo]
         for fut in as_completed(futs):
@@ -245,7 +389,12 @@ def _run_pool(todo: list[dict], settings: dict, path: Path, workers: int | None)
                 yield fut.result()
             except BrokenProcessPool:
                 yield None
+        finished = True
     finally:
+        if not finished:
+            # the pool's workers are the children started since it was made (public API, unlike
+            # the executor's own table of processes)
+            _end_workers([p for p in multiprocessing.active_children() if p not in before])
         ex.shutdown(wait=True, cancel_futures=True)
 
 
@@ -259,6 +408,7 @@ def _run_dask(todo: list[dict], settings: dict, path: Path, address: str):
     except ImportError:  # pragma: no cover - dask[distributed] is a dependency
         raise RuntimeError("a scheduler needs dask.distributed: pip install 'dask[distributed]'") from None
     client = Client(address, set_as_default=False)
+    finished, futs = False, []
     try:
         blob = client.scatter(Path(path).read_bytes(), broadcast=True)
         futs = [client.submit(run_case, c, settings, blob, pure=False) for c in todo]
@@ -267,5 +417,8 @@ def _run_dask(todo: list[dict], settings: dict, path: Path, address: str):
                 yield fut.result()
             except Exception:    # the task itself never raises (run_case records errors): a lost worker
                 yield None
+        finished = True
     finally:
+        if not finished and futs:
+            client.cancel(futs)  # an interruption: the cluster drops the unfinished cases
         client.close()

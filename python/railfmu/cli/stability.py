@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import math
 import re
+import signal
 import sys
 from pathlib import Path
 from typing import Sequence
@@ -84,10 +85,12 @@ def cmd_sweep(args: argparse.Namespace) -> int:
                      scheduler=args.scheduler, window=args.window, output_interval=args.output_interval,
                      progress=not args.no_progress, retry_failed=args.retry_failed, track=args.track,
                      seeds=seeds, H=args.H)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
+        for sig in (signal.SIGINT, signal.SIGTERM):    # the command is ending: a further signal must not cut it short
+            signal.signal(sig, signal.SIG_IGN)
         print(f"\ninterrupted; the finished rows are in {Path(args.out) / CSV_NAME}: run the same command to resume",
               file=sys.stderr)
-        return 130
+        return 128 + getattr(exc, "signum", signal.SIGINT)      # 130 for SIGINT, 143 for SIGTERM
     order = sorted(range(len(rows)), key=lambda k: (rows["case"][k].split(";")[1:], rows["speed_kmh"][k]))
     track = "Wz_lateral" in (rows.dtype.names or ())
     print(f"{'case':<40} {'motion':<9} {'max|q1| mm':>10} {'f Hz':>6} {'flange':>6}"
