@@ -19,6 +19,7 @@ SECTION_SPREAD = 0.02      # between the sampled periodic orbits' 0.0005-0.0014 
 DECAY_FRACTION = 0.10      # a 10 % envelope change across the window counts as decay
 DECAY_R2 = 0.9             # ... if the exponential fit explains 90 % of the amplitudes' variance
 MIN_CYCLES = 4             # complete cycles needed to judge an oscillation
+TRANSIENT_FRACTION = 0.25  # the last third's amplitude differs from the first third's by 25 %: not settled
 VEHICLE_FLOOR = 1e-6       # m: the paper's stated accuracy, 0.001 mm
 
 F = 2.2                      # Hz, the paper's snaking frequency
@@ -56,9 +57,9 @@ def test_too_slow_a_decay_is_not_called_stable():
     assert m.label == "periodic"
 
 
-def test_growing_sine_is_not_stable_and_not_steady():
+def test_growing_sine_is_transient_and_not_steady():
     m = classify_motion(T, np.exp(0.05 * T) * np.sin(W * T), np.exp(0.05 * T) * np.cos(W * T))
-    assert m.label == "periodic"
+    assert m.label == "transient", m.reason
     assert not m.steady and m.envelope_change > DECAY_FRACTION
 
 
@@ -157,7 +158,7 @@ def test_floor_counts_tiny_non_growing_motion_as_died_out_but_not_growing_motion
     x, y = 1e-9 * np.sin(W * T), 1e-9 * np.cos(W * T)
     assert classify_motion(T, x, y, floor=1e-6).label == "stable"
     g = np.exp(0.05 * T)
-    assert classify_motion(T, g * x, g * y, floor=1e-6).label == "periodic"
+    assert classify_motion(T, g * x, g * y, floor=1e-6).label == "transient"
 
 
 def test_no_oscillation_is_stable():
@@ -307,3 +308,45 @@ def test_vehicle_floor_threshold(factor):
     m = classify_vehicle(res)
     assert m.amplitude == pytest.approx(factor * VEHICLE_FLOOR, rel=1e-12)
     assert m.label == ("stable" if factor < 1 else "periodic"), m.reason
+
+
+@pytest.mark.parametrize("change", [0.08, 0.12])
+def test_growth_threshold(change):
+    """An exponential envelope growing by 8 % across the window counts as settled (periodic, its
+    end ratio 1.08^(2/3) far from the 25 % threshold); one growing by 12 % is transient."""
+    t, x, y = _decaying(change)
+    m = classify_motion(t, x, y)
+    assert m.envelope_change == pytest.approx(change, rel=1e-6) and m.envelope_r2 > 0.999
+    assert abs(m.end_ratio - 1) < TRANSIENT_FRACTION
+    assert m.label == ("transient" if change >= DECAY_FRACTION else "periodic"), m.reason
+
+
+@pytest.mark.parametrize("drop", [0.22, 0.28])
+def test_end_ratio_threshold(drop):
+    """Two modes dying out do not follow one exponential: here the amplitude holds for the first
+    two thirds of the window and then steps down by `drop` (at an upward crossing, so x stays
+    continuous). The fit does not explain the step (R^2 < DECAY_R2, so no 'stable'); the end ratio
+    is exactly 1 - drop (the crests are sampled): 0.78 is settled enough (periodic or irregular,
+    not transient), 0.72 is transient."""
+    t = _t(10.0)
+    tc = _crossings(t)
+    k_step = int(np.searchsorted(tc, t[len(t) - len(t) // 3])) - 1     # the crossing before the last third
+    amps = np.where(np.arange(len(tc) + 1) >= k_step, 1.0 - drop, 1.0)
+    t, x, y = _decaying(0.0, amplitudes=amps)
+    m = classify_motion(t, x, y)
+    assert m.end_ratio == pytest.approx(1.0 - drop, rel=1e-12)
+    assert m.envelope_r2 < DECAY_R2
+    if drop < TRANSIENT_FRACTION:
+        assert m.label in ("periodic", "irregular"), m.reason
+    else:
+        assert m.label == "transient", m.reason
+
+
+def test_a_chaotic_motion_is_not_transient():
+    """The Lorenz attractor's amplitude fluctuates from cycle to cycle but is bounded: over the
+    window its thirds reach nearly the same extremes, well inside the end-ratio threshold (on the
+    machine-independent trajectory of _lorenz; its label is test_lorenz_attractor_is_irregular's)."""
+    t, (x, y, z) = _lorenz()
+    for trigger, observed, level in ((z, x, None), (z, y, None), (y, x, 0.0)):
+        m = classify_motion(t, trigger, observed, level=level)
+        assert abs(m.end_ratio - 1) < 0.5 * TRANSIENT_FRACTION, m.end_ratio

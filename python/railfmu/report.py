@@ -22,7 +22,8 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from .analyses.classify import DECAY_FRACTION, DECAY_R2, MAX_PERIOD, SECTION_SPREAD, VEHICLE_FLOOR, poincare_section
+from .analyses.classify import (DECAY_FRACTION, DECAY_R2, MAX_PERIOD, SECTION_SPREAD, TRANSIENT_FRACTION, VEHICLE_FLOOR,
+                                poincare_section)
 from .analyses.continuation import Kick, NonlinearCritical, branch_job, branch_settings, nonlinear_critical
 from .analyses.linear import LinearCritical, ModeGrowth, damping_curve, linear_critical_speed, mode_growth, track_mode
 from .analyses.metrics import EN_BAND_HZ, EN_STEP_M, EN_WINDOW_M, HUNTING_FRACTION, HUNTING_TAIL
@@ -169,7 +170,7 @@ def figure_bifurcation(path: Path, sweep_rows: np.ndarray, down: np.ndarray, up:
         ax.plot(down_check["speed_kmh"], down_check["max_abs_u_mm"], ":", color="C1", lw=1.2,
                 label="continuation down, twice the dwell: max |u_j|")
     ax.plot(up["speed_kmh"], up["max_abs_q1_mm"], "-^", color="C0", ms=4, label="continuation up: max |q1|")
-    colors = {"stable": "C2", "periodic": "C4", "irregular": "k"}
+    colors = {"stable": "C2", "transient": "C1", "periodic": "C4", "irregular": "k"}
     for m, c in colors.items():
         sel = sweep_rows["motion"] == m
         if np.any(sel):
@@ -538,7 +539,9 @@ def _render(r: ReportData) -> str:
     # sweep
     add("## Speed sweep (the paper's protocol)\n")
     add(f"Motion classes (`railfmu.classify`): **stable** when the q1 envelope falls by >= {DECAY_FRACTION:.0%} across "
-        f"the window with R^2 >= {DECAY_R2} (or stays below {VEHICLE_FLOOR * 1e3:g} mm), else **periodic** when the "
+        f"the window with R^2 >= {DECAY_R2} (or stays below {VEHICLE_FLOOR * 1e3:g} mm), else **transient** when it "
+        f"grows by >= {DECAY_FRACTION:.0%} or its last third's amplitude differs from the first third's by >= "
+        f"{TRANSIENT_FRACTION:.0%} (not settled), else **periodic** when the "
         f"Poincare section (q19 at the upward zero crossings of q1) repeats within {SECTION_SPREAD} of q19's range for "
         f"some period of 1-{MAX_PERIOD} crossings, else **irregular**. **Hunting**: some wheelset reaches "
         f"{HUNTING_FRACTION:.0%} of d in the last {HUNTING_TAIL:g} s.\n")

@@ -1,4 +1,4 @@
-"""Classify a quasi-steady motion as ``stable``, ``periodic`` or ``irregular``.
+"""Classify a motion as ``stable``, ``transient``, ``periodic`` or ``irregular``.
 
 The classifier looks at one window of a run (by default the sweep's last 10 s) and uses two
 quantitative measures, both computed from the *trigger* signal x(t) (for the vehicle: the lateral
@@ -15,6 +15,9 @@ displacement q19, m):
    points, so its lag-n spread s_n = rms(P_{k+n} - P_k) / (max y - min y) vanishes. The period
    is the smallest n = 1..MAX_PERIOD with s_n <= SECTION_SPREAD and the section spread is that
    s_n; when there is none, the smallest s_n and its n are reported.
+3. **End ratio.**  R = max |x - level| over the last third of the window divided by the same over
+   the first third: a model-free measure of whether the amplitude has settled, which also holds
+   when the cycle amplitudes follow no exponential (two beating modes dying out).
 
 The decision, in this order:
 
@@ -23,6 +26,9 @@ The decision, in this order:
   least DECAY_FRACTION (exp(sigma T_w) <= 1 - DECAY_FRACTION) -> ``stable`` (the snaking dies out);
 - the amplitude is below ``floor`` and not growing by DECAY_FRACTION -> ``stable`` (died out below
   the model's accuracy; the vehicle uses 1e-6 m, the paper's stated accuracy of 0.001 mm);
+- the envelope fit explains the amplitudes (R^2 >= DECAY_R2) and grows across the window by at
+  least DECAY_FRACTION, or the end ratio R differs from 1 by at least TRANSIENT_FRACTION ->
+  ``transient`` (not settled: a longer run is needed to say what the motion becomes);
 - section spread <= SECTION_SPREAD -> ``periodic`` (period ``section_period`` crossings);
 - otherwise ``irregular`` (chaotic, or quasi-periodic: the section does not tell them apart).
 
@@ -45,17 +51,20 @@ DECAY_R2 = 0.9
 SECTION_SPREAD = 0.02
 #: longest period looked for, in crossings
 MAX_PERIOD = 8
+#: "transient" when the amplitude of the window's last third differs from its first third's by at
+#: least this fraction (either way)
+TRANSIENT_FRACTION = 0.25
 #: amplitude below which the vehicle's snaking counts as died out: 0.001 mm, the accuracy the
 #: paper states for its numerical settings (m)
 VEHICLE_FLOOR = 1e-6
 
-LABELS = ("stable", "periodic", "irregular")
+LABELS = ("stable", "transient", "periodic", "irregular")
 
 
 @dataclass(frozen=True)
 class Motion:
     """Result of :func:`classify_motion`. Units follow the inputs (t in s, x and y in m)."""
-    label: str               #: 'stable', 'periodic' or 'irregular'
+    label: str               #: 'stable', 'transient', 'periodic' or 'irregular'
     reason: str              #: which rule decided, with its numbers
     n_cycles: int            #: complete cycles of x in the window
     amplitude: float         #: max |x - level| in the window
@@ -66,6 +75,7 @@ class Motion:
     section_spread: float    #: s_n at the section period (nan with too few crossings)
     section_period: int      #: smallest n with s_n <= SECTION_SPREAD, else argmin (0 if undefined)
     mean_frequency: float    #: crossings per unit time over the window, Hz (nan if < 2)
+    end_ratio: float = float("nan")  #: R, amplitude of the last third over the first third (nan if undefined)
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -174,8 +184,14 @@ def classify_motion(t: np.ndarray, x: np.ndarray, y: np.ndarray | None = None, l
     else:
         spread, period = float("nan"), 0
 
+    third = len(x) // 3
+    a_first = float(np.max(np.abs(x[:third] - lev))) if third else 0.0
+    a_last = float(np.max(np.abs(x[-third:] - lev))) if third else 0.0
+    end_ratio = a_last / a_first if a_first > 0 else float("nan")
+
     def result(label: str, reason: str) -> Motion:
-        return Motion(label, reason, n_cycles, amplitude, sigma, r2, change, steady, spread, period, mean_f)
+        return Motion(label, reason, n_cycles, amplitude, sigma, r2, change, steady, spread, period, mean_f,
+                      end_ratio)
 
     if n_cycles < MIN_CYCLES:
         return result("stable", f"{n_cycles} complete cycles (< {MIN_CYCLES}): no sustained oscillation")
@@ -183,6 +199,10 @@ def classify_motion(t: np.ndarray, x: np.ndarray, y: np.ndarray | None = None, l
         return result("stable", f"envelope decays {-change:.1%} across the window (R^2 {r2:.3f})")
     if amplitude < floor and not (change >= DECAY_FRACTION):
         return result("stable", f"amplitude {amplitude:.3g} below the floor {floor:.3g} and not growing")
+    if np.isfinite(r2) and r2 >= DECAY_R2 and change >= DECAY_FRACTION:
+        return result("transient", f"envelope grows {change:.1%} across the window (R^2 {r2:.3f})")
+    if np.isfinite(end_ratio) and abs(end_ratio - 1.0) >= TRANSIENT_FRACTION:
+        return result("transient", f"amplitude of the last third {end_ratio:.3f} times the first third's")
     if y is None:
         raise ValueError("an oscillation that does not die out needs y for the Poincare section")
     if np.isfinite(spread) and spread <= SECTION_SPREAD:

@@ -48,7 +48,7 @@ METRICS = [
     ("rms_q1_mm", float),           # rms of q1 over the window, mm
     ("flange_contact", bool),       # any flange force non-zero in the window
     ("frequency_hz", float),        # dominant frequency of q1 over the window (spectral peak), Hz
-    ("motion", "U9"),               # stable / periodic / irregular (railfmu.analyses.classify)
+    ("motion", "U9"),               # stable / transient / periodic / irregular (railfmu.analyses.classify)
     ("crossing_frequency_hz", float),  # mean snaking frequency: upward zero crossings of q1 per s
     ("envelope_change", float),     # relative change of the q1 envelope across the window
     ("steady", bool),               # |envelope_change| < 10 %
