@@ -7,7 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from railfmu.analyses.assessment import body_accelerations, nadal_limit, sperling_weight, sperling_wz, y_over_q
+from railfmu.analyses.assessment import (YQ_MIN_SAMPLES, body_accelerations, nadal_limit, sperling_weight, sperling_wz,
+                                         y_over_q, yq_maxima)
+from railfmu.core.errors import ParameterError
+from railfmu.core.fmu import WHEELSETS
 
 
 def weight_lateral(f: float) -> float:
@@ -62,3 +65,38 @@ def test_body_accelerations_over_the_trucks():
     assert acc["lateral_truck2"][0] == pytest.approx(0.1 - 8.0 * 0.02)
     assert acc["vertical_truck1"][0] == pytest.approx(0.2 - 8.0 * 0.01)
     assert acc["vertical_centre"][0] == pytest.approx(0.2)
+
+
+def _wheel_record(t: np.ndarray, y1: np.ndarray) -> np.ndarray:
+    """A vehicle record with the fields y_over_q reads: wheel 1 of wheelset 1 pushes with the
+    lateral force y1 (N) under Q = 1 N; every other wheel carries Q = 1 N and no lateral force."""
+    names = [f"wheelset[{j}].{n}" for j in WHEELSETS for n in ("P_h1", "P_h2", "F_y1", "F_y2", "P_1", "P_2")]
+    rec = np.zeros(len(t), dtype=[("time", float)] + [(n, float) for n in names])
+    rec["time"] = t
+    for j in WHEELSETS:
+        rec[f"wheelset[{j}].P_1"] = rec[f"wheelset[{j}].P_2"] = 1.0
+    rec["wheelset[1].P_h1"] = y1
+    return rec
+
+
+def test_yq_2m_mean_counts_whole_windows_and_refuses_a_coarse_record():
+    """One flange impact of Y/Q = 10 lasting a single 1 ms sample at 72 km/h (20 m/s: 2 m is 100
+    samples). Its largest 2 m mean is 10/100 exactly, also when the impact lies at the first sample
+    after `start` (a window cut short there would count it whole); before `start` it counts only
+    in the windows that end after `start` and still hold it. A record sampled so coarsely that 2 m
+    holds fewer than YQ_MIN_SAMPLES samples is refused, naming H."""
+    v, dt = 20.0, 1e-3
+    t = np.arange(3000) * dt
+    for k, start in ((1500, 1.0), (1000, 1.0), (899, 1.0), (900, 1.0)):
+        y1 = np.zeros_like(t)
+        y1[k] = 10.0
+        yq, yq2 = yq_maxima(_wheel_record(t, y1), v, start)
+        assert yq == (10.0 if k >= 1000 else 0.0)
+        # the windows ending at samples 1000.. hold samples 901.. (100 each)
+        assert yq2 == pytest.approx(0.1 if k >= 901 else 0.0, abs=1e-15), (k, yq2)
+    coarse = np.arange(0, 3.0, 2.0 / v / (YQ_MIN_SAMPLES - 1))
+    with pytest.raises(ParameterError, match="record every step at a smaller H") as e:
+        yq_maxima(_wheel_record(coarse, np.zeros_like(coarse)), v, 1.0)
+    assert e.value.name == "H"
+    fine = np.arange(0, 3.0, 2.0 / v / (YQ_MIN_SAMPLES + 1))
+    assert yq_maxima(_wheel_record(fine, np.zeros_like(fine)), v, 1.0) == (0.0, 0.0)

@@ -354,3 +354,24 @@ def test_window_metrics_of_a_constructed_run():
     assert row["sigmaY_limit_kN"] == pytest.approx(sigmaY_limit(axle) / 1e3)
     assert row["sigmaY_rms_kN"] == pytest.approx(10.0 / np.sqrt(2), rel=0.03)
     assert window_metrics(_constructed_run(True), 250.0, 10.0, axle, d)["hunting"]
+
+
+def test_track_sweep_safety_figures_do_not_depend_on_the_output_interval(tmp_path, vehicle_fmu):
+    """Y/Q is made of flange impacts a few ms long and its 2 m mean spans 29 ms at 250 km/h, so a
+    10 ms record cannot resolve either (from one, the 2 m mean comes out about 10 times too large
+    in this case). The sweep takes them from every communication step, as the track command does:
+    at 10 ms and at 1 ms output the rows carry the figures of track_summary over the same
+    co-simulation, to the bit; a record too coarse for 2 m is refused."""
+    from railfmu.analyses.assessment import track_summary, yq_maxima
+    from railfmu.core.errors import ParameterError
+    from railfmu.cosim.trains import TrackSpec, cosimulate, truck_centre_offset
+    dur, win = 6.0, 3.0
+    r = cosimulate(1, 250.0, dur, track=TrackSpec(spectrum="low", seed=1), H=1e-3, fmu_dir=Path(vehicle_fmu).parent)
+    ref = track_summary(r, dur - win, truck_centre_offset({}))["vehicles"][0]
+    assert ref["max_YQ"] > 1.0                      # flange impacts in the window: the case tests something
+    for dt in (0.01, 0.001):
+        rows = sweep([250.0], tmp_path / f"s{dt}", duration=dur, window=win, output_interval=dt, track="low",
+                     seeds=[1], workers=1, fmu=vehicle_fmu, progress=False)
+        assert rows["max_YQ"][0] == ref["max_YQ"] and rows["max_YQ_2m_mean"][0] == ref["max_YQ_2m_mean"], dt
+    with pytest.raises(ParameterError, match="smaller H"):
+        yq_maxima(r.vehicles[0][::10], r.info["speed"], dur - win)

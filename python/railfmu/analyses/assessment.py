@@ -19,6 +19,11 @@ from ..core.fmu import WHEELSETS
 DECK_LIMIT_BALLASTED = 3.5
 #: EN 14363 / UIC 518 acceptance value of Y/Q as a 2 m sliding mean (docs/references.md: checked)
 YQ_ACCEPTANCE = 0.8
+#: track length of that sliding mean, m
+YQ_MEAN_LENGTH = 2.0
+#: samples the 2 m mean needs at least: a coarser record misses the short flange impacts that
+#: make up Y/Q, or weighs one of them over the whole 2 m (README, "Ride and safety")
+YQ_MIN_SAMPLES = 10
 
 
 def nadal_limit(flange_angle_deg: float = 70.0, mu: float = 0.36) -> float:
@@ -72,6 +77,40 @@ def y_over_q(res: np.ndarray, wheelset: int) -> tuple[np.ndarray, np.ndarray]:
     y1 = res[f"{w}.P_h1"] + res[f"{w}.F_y1"]
     y2 = res[f"{w}.P_h2"] - res[f"{w}.F_y2"]
     return y1 / res[f"{w}.P_1"], y2 / res[f"{w}.P_2"]
+
+
+def check_yq_sampling(dt: float, v: float) -> None:
+    """Refuse a record whose sampling interval dt (s) cannot resolve Y/Q and its 2 m sliding
+    mean at speed v (m/s): fewer than YQ_MIN_SAMPLES samples per YQ_MEAN_LENGTH of track.
+    ParameterError naming H (the co-simulation step, which sets the record's sampling)."""
+    if v > 0 and v * dt > YQ_MEAN_LENGTH / YQ_MIN_SAMPLES:
+        raise ParameterError(
+            f"Y/Q needs a record sampled at least every {YQ_MEAN_LENGTH / YQ_MIN_SAMPLES / v:.3g} s at "
+            f"{v * 3.6:g} km/h ({YQ_MIN_SAMPLES} samples per {YQ_MEAN_LENGTH:g} m); this one is sampled every "
+            f"{dt:.3g} s ({v * dt:.3g} m): record every step at a smaller H", "H")
+
+
+def yq_maxima(veh: np.ndarray, v: float, start: float) -> tuple[float, float]:
+    """The largest Y/Q of any wheel of a vehicle record `veh` (every communication step) from time
+    `start` (s) on, and the largest of its 2 m sliding means (YQ_MEAN_LENGTH of track at v m/s)
+    among the windows that end after `start` and lie wholly inside the record (nan if none does).
+    The record must resolve them (check_yq_sampling)."""
+    t = veh["time"]
+    dt = float(np.median(np.diff(t)))
+    check_yq_sampling(dt, v)
+    m = t >= start
+    n = max(1, int(round(YQ_MEAN_LENGTH / v / dt))) if v > 0 else 0
+    yq, yq_mean = -math.inf, -math.inf
+    for j in WHEELSETS:
+        for r in y_over_q(veh, j):
+            yq = max(yq, float(np.max(r[m])))
+            if n and len(r) >= n:
+                c = np.cumsum(np.concatenate([[0.0], r]))
+                means = (c[n:] - c[:-n]) / n          # window ending at sample k = n-1 .. N-1
+                sel = m[n - 1:]
+                if np.any(sel):
+                    yq_mean = max(yq_mean, float(np.max(means[sel])))
+    return yq, (yq_mean if math.isfinite(yq_mean) else float("nan"))
 
 
 def sliding_mean(t: np.ndarray, x: np.ndarray, window: float) -> np.ndarray:
@@ -130,7 +169,8 @@ def body_accelerations(res: np.ndarray, a: float = 8.75) -> dict[str, np.ndarray
 def track_summary(res, settle: float, a: float) -> dict:
     """Ride and safety of each car body of a co-simulation result (railfmu.cosim.CosimResult)
     after `settle` s: Sperling Wz lateral and vertical (centre and over the trucks at x = +-a, m),
-    the largest Y/Q and its 2 m sliding mean, the largest body accelerations (m/s^2)."""
+    the largest Y/Q and its 2 m sliding mean (yq_maxima: the record must hold every communication
+    step, fine enough for 2 m at the speed), the largest body accelerations (m/s^2)."""
     out = []
     v = res.info["speed"]
     for k, veh in enumerate(res.vehicles):
@@ -140,9 +180,7 @@ def track_summary(res, settle: float, a: float) -> dict:
                                  "(duration) or shorten settle", "settle")
         acc = body_accelerations(veh[m], a)
         wz = {key: sperling_wz(veh["time"][m], x, key.split("_")[0]) for key, x in acc.items()}
-        yq = max(float(np.max(r)) for j in WHEELSETS for r in y_over_q(veh[m], j))
-        yq2 = max(float(np.max(sliding_mean(veh["time"][m], r, 2.0 / v))) for j in WHEELSETS
-                  for r in y_over_q(veh[m], j)) if v > 0 else float("nan")
+        yq, yq2 = yq_maxima(veh, v, veh["time"][0] + settle)
         out.append(dict(vehicle=k + 1, Wz_lateral=max(wz[f"lateral_{p}"] for p in ("centre", "truck1", "truck2")),
                         Wz_vertical=max(wz[f"vertical_{p}"] for p in ("centre", "truck1", "truck2")), Wz=wz,
                         max_YQ=yq, max_YQ_2m_mean=yq2,

@@ -13,7 +13,7 @@ from ..core.fmu import WHEELSETS
 from ..core.units import KMH
 from ..cosim.trains import BRIDGE_RECORD, CosimResult, cosimulate, start_values_of
 from .assessment import (DECK_LIMIT_BALLASTED, YQ_ACCEPTANCE, bridge_frequencies, deck_acceleration, nadal_limit,
-                         sliding_mean, y_over_q)
+                         yq_maxima)
 
 #: the vehicle outputs a bridge summary reads (wheel loads and forces)
 WHEEL_RECORD = [f"wheelset[{j}].{s}" for j in WHEELSETS for s in ("P_1", "P_2", "P_h1", "P_h2", "F_y1", "F_y2")]
@@ -46,11 +46,9 @@ def bridge_summary(res: CosimResult, f_cut: float | None, flange_angle: float, f
     yq_max, yq_mean_max, q_min, q_max = 0.0, 0.0, math.inf, 0.0
     v = res.info["speed"]
     for veh in res.vehicles:
+        yq, yq_mean = yq_maxima(veh, v, float(veh["time"][0]))
+        yq_max, yq_mean_max = max(yq_max, yq), max(yq_mean_max, yq_mean)
         for j in WHEELSETS:
-            for r in y_over_q(veh, j):
-                yq_max = max(yq_max, float(np.max(r)))
-                if v > 0:
-                    yq_mean_max = max(yq_mean_max, float(np.max(sliding_mean(veh["time"], r, 2.0 / v))))
             for side in (1, 2):
                 P = veh[f"wheelset[{j}].P_{side}"]
                 q_min, q_max = min(q_min, float(P.min())), max(q_max, float(P.max()))

@@ -146,15 +146,17 @@ def run_case(case: Mapping, settings: Mapping, fmu: str | bytes) -> dict:
 def _track_run(case: Mapping, settings: Mapping, path: Path) -> tuple[np.ndarray, dict]:
     """One case on irregular track: the vehicle FMU `path` co-simulated with Track.fmu from the
     same directory. Returns the vehicle's outputs (sampled every output_interval) and the ride
-    and safety figures of the window."""
+    and safety figures of the window. These come from every communication step H, as the track
+    command computes them, whatever the output interval: Y/Q is made of flange impacts a few ms
+    long, and its 2 m mean needs the samples (assessment.yq_maxima)."""
     H, dt = settings["H"], settings["output_interval"]
     r = cosimulate(1, case["speed_kmh"], settings["duration"], track=TrackSpec(spectrum=settings["track"], seed=case["seed"]),
-                   H=H, vehicle_start_values=case["params"], record_every=int(round(dt / H)), fmu_dir=path.parent)
+                   H=H, vehicle_start_values=case["params"], record_every=1, fmu_dir=path.parent)
     v = track_summary(r, settings["duration"] - settings["window"], truck_centre_offset(case["params"]))["vehicles"][0]
     ride = dict(Wz_lateral=v["Wz_lateral"], Wz_vertical=v["Wz_vertical"], max_YQ=v["max_YQ"],
                 max_YQ_2m_mean=v["max_YQ_2m_mean"], max_abs_body_lateral_acc_ms2=v["max_abs_body_lateral_acc"],
                 max_abs_body_vertical_acc_ms2=v["max_abs_body_vertical_acc"])
-    return r.vehicles[0], ride
+    return r.vehicles[0][::int(round(dt / H))], ride
 
 
 # ------------------------------------------------------------------------------------------------
