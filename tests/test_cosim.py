@@ -182,6 +182,10 @@ def test_vehicles_that_never_reach_the_bridge_are_reported():
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", CouplingWarning)
             cosimulate(1, 0.0, 1.0, bridge=True)
+    # a negative lead_in beyond the span and the train: it starts past the bridge, which carries nothing
+    with pytest.warns(CouplingWarning, match="past the span from the start"):
+        with pytest.raises(CouplingError, match="no vehicle reaches the bridge"):
+            cosimulate(1, 250.0, 1.0, bridge=True, lead_in=-100.0)
 
 
 def test_bad_arguments_name_the_value():

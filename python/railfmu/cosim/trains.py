@@ -214,16 +214,21 @@ def check_bridge_reached(info: Mapping, duration: float) -> None:
     """Warn for each vehicle that never reaches the bridge within `duration` s; raise
     CouplingError when none does (the bridge's results would be silently zero)."""
     passage = bridge_passage(info, duration)
-    never = [k for k, (entry, _) in enumerate(passage) if not entry < duration]
+    # on the span at some time in (0, duration): arrives before its end, leaves after its start
+    never = [k for k, (entry, exit_) in enumerate(passage) if not (entry < duration and exit_ > 0.0)]
     for k in never:
         entry = passage[k][0]
+        if math.isfinite(entry) and entry < duration:
+            warnings.warn(f"{vehicle_name(k)} never reaches the bridge within the {duration:g} s simulated: it is past "
+                          "the span from the start (a negative lead_in)", CouplingWarning, stacklevel=3)
+            continue
         when = f"at t = {entry:.3f} s" if math.isfinite(entry) else "never (speed 0)"
         warnings.warn(f"{vehicle_name(k)} never reaches the bridge within the {duration:g} s simulated: its first "
                       f"wheelset arrives {when}", CouplingWarning, stacklevel=3)
     if len(never) == len(passage):
         raise CouplingError(f"no vehicle reaches the bridge within the {duration:g} s simulated "
                             f"(lead_in = {info['lead_in']:g} m at {info['speed'] * KMH:g} km/h): the bridge "
-                            "would carry no load; lengthen the duration or shorten lead_in")
+                            "would carry no load; lengthen the duration or change lead_in")
 
 
 def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | None = None, *,
