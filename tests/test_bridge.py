@@ -6,13 +6,17 @@ from __future__ import annotations
 import math
 import subprocess
 import sys
+import warnings
 
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 from scipy.optimize import curve_fit
 
+from railfmu.analyses.bridge import (STEPS_PER_AXLE_PASSAGE, STEPS_PER_MODE_PERIOD, CoarseStepWarning, acceleration_cutoff,
+                                     bridge_summary, coarse_step_reasons, deck_frequencies)
 from railfmu.analyses.metrics import dominant_frequency
+from railfmu.cosim import cosimulate
 from fmu_stepper import SteppedFMU
 from railfmu.core.fmu import REPO, fmu_path
 
@@ -249,3 +253,31 @@ def test_bad_parameters_are_refused_with_a_message(bridge_fmu, name, value, mess
         simulate_fmu(str(bridge_fmu), stop_time=0.01, output_interval=1e-3, start_values={name: value},
                      logger=logger, validate=False)
     assert any(message in m for m in log), log
+
+
+@pytest.mark.parametrize("factor", [0.95, 1.05])
+def test_coarse_step_thresholds(factor):
+    """The communication step against the highest deck frequency counted (STEPS_PER_MODE_PERIOD
+    steps per period) and the shortest axle spacing (STEPS_PER_AXLE_PASSAGE steps to pass a point),
+    each just inside and just outside its bound."""
+    f, v, offsets = 32.5, 250 / 3.6, [10.0, 7.5, -7.5, -10.0]
+    H_mode = factor / (STEPS_PER_MODE_PERIOD * f)
+    assert bool(coarse_step_reasons(H_mode, [3.6, 14.5, f], None, 0.0, offsets)) == (factor > 1)
+    assert bool(coarse_step_reasons(H_mode, [3.6, 14.5, 100.0], f, 0.0, offsets)) == (factor > 1)   # f_cut counts
+    H_axle = factor * 2.5 / v / STEPS_PER_AXLE_PASSAGE
+    assert bool(coarse_step_reasons(H_axle, [1.0], None, v, offsets)) == (factor > 1)
+
+
+def test_a_crossing_at_a_coarse_step_warns_and_reports_no_y_over_q():
+    """At H = 5 ms (6 steps per period of the 32.5 Hz third mode, 7 per axle passage at 250 km/h)
+    the crossing's summary warns, and Y/Q, which that record cannot resolve, is nan rather than a
+    number; at 1 ms it does neither."""
+    for H, coarse in ((5e-3, True), (1e-3, False)):
+        r = cosimulate(1, 250.0, bridge=True, H=H)
+        with warnings.catch_warnings(record=True) as w:
+            warnings.simplefilter("always")
+            sm = bridge_summary(r, acceleration_cutoff(deck_frequencies(r.info["bridge"])), 70.0, 0.36)
+        got = [x for x in w if issubclass(x.category, CoarseStepWarning)]
+        assert bool(got) == coarse, [str(x.message) for x in got]
+        assert np.isnan(sm["max_YQ"]) == coarse and np.isnan(sm["max_YQ_2m_mean"]) == coarse
+        assert sm["max_deflection_m"] > 0

@@ -14,9 +14,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from railfmu.analyses.assessment import track_summary, yq_maxima
 from railfmu.analyses.classify import LABELS
 from railfmu.analyses.sweep import sweep
 from railfmu.analyses.sweep_table import CSV_NAME, read_rows, read_sweep
+from railfmu.core.errors import ParameterError
+from railfmu.cosim.trains import TrackSpec, cosimulate, truck_centre_offset
 
 ROOT = Path(__file__).resolve().parents[1]
 FIRST_COLUMNS = ["speed_kmh", "max_abs_q1_mm", "rms_q1_mm", "flange_contact", "frequency_hz", "motion"]
@@ -362,9 +365,6 @@ def test_track_sweep_safety_figures_do_not_depend_on_the_output_interval(tmp_pat
     in this case). The sweep takes them from every communication step, as the track command does:
     at 10 ms and at 1 ms output the rows carry the figures of track_summary over the same
     co-simulation, to the bit; a record too coarse for 2 m is refused."""
-    from railfmu.analyses.assessment import track_summary, yq_maxima
-    from railfmu.core.errors import ParameterError
-    from railfmu.cosim.trains import TrackSpec, cosimulate, truck_centre_offset
     dur, win = 6.0, 3.0
     r = cosimulate(1, 250.0, dur, track=TrackSpec(spectrum="low", seed=1), H=1e-3, fmu_dir=Path(vehicle_fmu).parent)
     ref = track_summary(r, dur - win, truck_centre_offset({}))["vehicles"][0]

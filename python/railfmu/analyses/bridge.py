@@ -5,10 +5,12 @@ km/h where the names say so. Limits and formulas: railfmu.analyses.assessment, d
 from __future__ import annotations
 
 import math
+import warnings
 from typing import Mapping, Sequence
 
 import numpy as np
 
+from ..core.errors import ParameterError
 from ..core.fmu import WHEELSETS
 from ..core.units import KMH
 from ..cosim.trains import BRIDGE_RECORD, CosimResult, cosimulate, start_values_of
@@ -20,6 +22,36 @@ WHEEL_RECORD = [f"wheelset[{j}].{s}" for j in WHEELSETS for s in ("P_1", "P_2", 
 
 #: EN 1991-2 counts deck accelerations up to max(30 Hz, 1.5 n0, n3) (docs/references.md: verify)
 EN_MIN_CUTOFF_HZ = 30.0
+#: communication steps H per period of the highest deck frequency counted, and per passage of the
+#: shortest axle spacing, below which a crossing's peaks are not resolved (README, "Bridges":
+#: the measured effect of H)
+STEPS_PER_MODE_PERIOD = 10
+STEPS_PER_AXLE_PASSAGE = 10
+
+
+class CoarseStepWarning(UserWarning):
+    """The communication step is too coarse for what a crossing's summary reports."""
+
+
+def coarse_step_reasons(H: float, frequencies: Sequence[float], f_cut: float | None, v: float,
+                        wheelset_offsets: Sequence[float]) -> list[str]:
+    """Why the communication step H (s) is too coarse for a crossing at v (m/s): the highest deck
+    frequency counted (f_cut, or the highest mode when every mode is counted) needs
+    STEPS_PER_MODE_PERIOD steps per period; the shortest axle spacing (m) needs
+    STEPS_PER_AXLE_PASSAGE steps to pass a point. Empty when H resolves both."""
+    out = []
+    f = float(f_cut) if f_cut is not None else float(np.max(frequencies))
+    if H > 1.0 / (STEPS_PER_MODE_PERIOD * f):
+        out.append(f"H = {H:g} s gives {1.0 / (H * f):.3g} steps per period of the {f:.3g} Hz deck frequency counted "
+                   f"(at least {STEPS_PER_MODE_PERIOD}: H <= {1.0 / (STEPS_PER_MODE_PERIOD * f):.3g} s)")
+    gaps = np.abs(np.diff(np.sort(np.asarray(wheelset_offsets, float))))
+    gaps = gaps[gaps > 0]
+    if v > 0 and len(gaps):
+        g = float(gaps.min())
+        if H > g / v / STEPS_PER_AXLE_PASSAGE:
+            out.append(f"H = {H:g} s gives {g / v / H:.3g} steps while the axles {g:g} m apart pass a point at "
+                       f"{v * KMH:g} km/h (at least {STEPS_PER_AXLE_PASSAGE}: H <= {g / v / STEPS_PER_AXLE_PASSAGE:.3g} s)")
+    return out
 
 
 def deck_frequencies(bridge: Mapping[str, float] | None = None) -> np.ndarray:
@@ -45,8 +77,15 @@ def bridge_summary(res: CosimResult, f_cut: float | None, flange_angle: float, f
     az = deck_acceleration(b["time"], b["midspan.az"], f_cut)
     yq_max, yq_mean_max, q_min, q_max = 0.0, 0.0, math.inf, 0.0
     v = res.info["speed"]
+    for reason in coarse_step_reasons(res.info["H"], deck_frequencies(res.info["bridge"]), f_cut, v,
+                                      res.info["wheelset_offsets"]):
+        warnings.warn(f"the deck's peaks are not resolved: {reason}", CoarseStepWarning, stacklevel=2)
     for veh in res.vehicles:
-        yq, yq_mean = yq_maxima(veh, v, float(veh["time"][0]))
+        try:
+            yq, yq_mean = yq_maxima(veh, v, float(veh["time"][0]))
+        except ParameterError as exc:      # the deck figures stand; Y/Q is not reported
+            warnings.warn(f"Y/Q not reported: {exc}", CoarseStepWarning, stacklevel=2)
+            yq, yq_mean = math.inf, math.inf           # nan below (max() would drop a nan)
         yq_max, yq_mean_max = max(yq_max, yq), max(yq_mean_max, yq_mean)
         for j in WHEELSETS:
             for side in (1, 2):
@@ -55,7 +94,8 @@ def bridge_summary(res: CosimResult, f_cut: float | None, flange_angle: float, f
     return dict(speed_kmh=v * KMH, max_deflection_m=float(np.max(b["midspan.z"])),
                 max_deck_acceleration_ms2=float(np.max(np.abs(az))), deck_limit_ms2=DECK_LIMIT_BALLASTED,
                 max_lateral_deflection_m=float(np.max(np.abs(b["midspan.y"]))),
-                max_YQ=yq_max, max_YQ_2m_mean=yq_mean_max, nadal_limit=nadal_limit(flange_angle, flange_mu),
+                max_YQ=yq_max if math.isfinite(yq_max) else float("nan"),
+                max_YQ_2m_mean=yq_mean_max if math.isfinite(yq_mean_max) else float("nan"), nadal_limit=nadal_limit(flange_angle, flange_mu),
                 YQ_acceptance_2m=YQ_ACCEPTANCE, min_wheel_load_N=q_min, max_wheel_load_N=q_max)
 
 
