@@ -10,14 +10,18 @@ from ..analyses.metrics import summarize
 from ..core.results import write_csv
 from ..core.simulate import simulate
 from ..plots import time_histories
-from .common import parse_set
+from .common import UsageError, parse_set
 
 
 def cmd_run(args: argparse.Namespace) -> int:
+    sv = parse_set(args.set)
+    for name in ("v", "speed_kmh"):
+        if name in sv:     # simulate() takes the speed from --speed and would silently override it
+            raise UsageError(f"--set {name}={sv[name]:g}: the speed is given with --speed (km/h)")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     res = simulate(speed_kmh=args.speed, duration=args.duration, output_interval=args.output_interval,
-                   start_values=parse_set(args.set))
+                   start_values=sv)
     csv = write_csv(res, out / "outputs.csv")
     fig = time_histories(res, out / "time_histories.png", title=f"{args.speed:g} km/h")
     s = summarize(res)
