@@ -226,19 +226,44 @@ def paper_sweep(duration: float) -> dict:
         print("  railfmu.sweep is not available")
         return dict(available=False)
     speeds = speed_grid(160, 300, 10, include_end=False)
+    n = os.cpu_count() or 1
+    # where the pool's time goes besides the cases: a fresh interpreter's imports, and the time
+    # until a pool of n spawned workers (with the sweep's worker set-up) answers a no-op
+    imports = {}
+    for mod in ("railfmu.analyses.sweep", "scipy.signal"):
+        code = (f"import time, {mod.split('.')[0]}; t = time.perf_counter(); import {mod}; "
+                "print(time.perf_counter() - t)") if mod == "scipy.signal" else \
+               f"import time; t = time.perf_counter(); import {mod}; print(time.perf_counter() - t)"
+        imports[mod] = float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                                            env=dict(os.environ, PYTHONPATH=str(REPO / "python"))).stdout)
+    try:
+        from railfmu.analyses.sweep import _worker_init
+        from concurrent.futures import ProcessPoolExecutor
+        import multiprocessing
+        t0 = time.perf_counter()
+        with ProcessPoolExecutor(n, mp_context=multiprocessing.get_context("spawn"), initializer=_worker_init) as ex:
+            list(ex.map(abs, range(n)))
+        startup = time.perf_counter() - t0
+    except ImportError:
+        startup = float("nan")
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        rows = sweep(speeds, tmp, duration=duration, window=min(10.0, duration / 2), workers=os.cpu_count(),
-                     progress=False)
+        rows = sweep(speeds, tmp, duration=duration, window=min(10.0, duration / 2), workers=n, progress=False)
         wall = time.perf_counter() - t0
     per_case = [float(x) for x in rows["elapsed_s"]] if "elapsed_s" in rows.dtype.names else []
     errors = [e for e in rows["error"] if e] if "error" in rows.dtype.names else []
     serial = sum(per_case)
+    ideal = max(serial / n, max(per_case) if per_case else 0.0)
     print(f"  {len(speeds)} cases in {wall:.2f} s wall ({len(speeds) * duration / wall:.0f} x real time overall); "
-          f"the cases' own times add up to {serial:.2f} s, so the pool gives {serial / wall:.2f} x on "
-          f"{os.cpu_count()} cores" + (f"; {len(errors)} cases FAILED" if errors else ""))
+          f"the cases' own times add up to {serial:.2f} s (longest {max(per_case):.2f} s), so the pool gives "
+          f"{serial / wall:.2f} x on {n} cores" + (f"; {len(errors)} cases FAILED" if errors else ""))
+    print(f"  where the rest goes: a pool of {n} workers answers after {startup:.2f} s (imports in a fresh "
+          f"interpreter: railfmu's sweep {imports['railfmu.analyses.sweep']:.2f} s, then scipy.signal "
+          f"{imports['scipy.signal']:.2f} s); the cases alone would need {ideal:.2f} s on {n} cores, leaving "
+          f"{wall - ideal - startup:.2f} s of imbalance and the main process's own work")
     out = dict(available=True, cases=len(speeds), wall_s=wall, sum_case_s=serial, parallel_speedup=serial / wall,
-               failed=len(errors))
+               failed=len(errors), pool_startup_s=startup, import_s=imports, ideal_wall_s=ideal,
+               rest_s=wall - ideal - startup)
     # the same tool on irregular track: speeds x track seeds, each case co-simulated with Track.fmu
     t_speeds, seeds, t_dur = [200.0, 250.0, 300.0], list(range(1, 5)), min(duration, 10.0)
     with tempfile.TemporaryDirectory() as tmp:

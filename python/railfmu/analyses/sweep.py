@@ -36,6 +36,7 @@ from __future__ import annotations
 import ast
 import ctypes
 import hashlib
+import importlib
 import itertools
 import multiprocessing
 import os
@@ -311,7 +312,9 @@ def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
     header = columns(set_names, track is not None)
     meta = settings_meta(duration, output_interval, window, set_names, path, track, H)
     done = prepare_dir(out, meta, header, retry_failed)
-    todo = [c for c in cases if c["case"] not in done]
+    # longest first (LPT): hunting at the higher speeds costs more per simulated second (flange
+    # impacts, force iterations), so the cheap cases fill the pool's tail
+    todo = sorted((c for c in cases if c["case"] not in done), key=lambda c: -c["speed_kmh"])
     settings = dict(duration=float(duration), output_interval=float(output_interval), window=float(window))
     if track is not None:
         settings.update(track=track, H=float(H))
@@ -347,9 +350,16 @@ def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
     return read_sweep(out / CSV_NAME)
 
 
+#: modules every case needs that railfmu does not import up front: imported when a worker starts
+#: (scipy.signal, for the EN 14363 filter, is most of a worker's start-up), so that a case's
+#: elapsed_s is its own time and the first case of each worker is not the slowest
+WORKER_IMPORTS = ("scipy.signal",)
+
+
 def _worker_init() -> None:
     """Set up a pool worker: SIGINT ignored (the main process ends the pool), and on Linux a
-    SIGKILL when the main process dies, so that a killed sweep leaves no worker running."""
+    SIGKILL when the main process dies, so that a killed sweep leaves no worker running; then the
+    WORKER_IMPORTS."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     if sys.platform.startswith("linux"):
         try:
@@ -359,6 +369,8 @@ def _worker_init() -> None:
             pass
         if os.getppid() == 1:               # the parent died before prctl took effect
             os._exit(1)
+    for name in WORKER_IMPORTS:
+        importlib.import_module(name)
 
 
 def _end_workers(procs: Sequence[multiprocessing.process.BaseProcess], grace: float = 2.0) -> None:
