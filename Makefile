@@ -3,8 +3,23 @@
 #   make test   build and pass the tests
 #   make bench  performance figures (stepper alone, end to end, baselines, sweep, coupling)
 #   make mutate deliberate bugs in a scratch copy, each against the tests that must catch it
-PYTHON ?= python3
 BUILD  := build
+# The interpreter everything runs with. SYS_PYTHON is the one found on the machine; when it refuses
+# `pip install` into itself (PEP 668: an "externally managed" system Python, as on stock Debian,
+# outside any virtual environment), a project venv under build/venv is made from it and used
+# instead, as it is once it exists. PYTHON=... on the command line chooses the interpreter outright.
+SYS_PYTHON ?= python3
+VENV   := $(BUILD)/venv
+EXTERNALLY_MANAGED := $(shell $(SYS_PYTHON) -c "import os, sys, sysconfig; \
+  sys.exit(0 if sys.prefix == sys.base_prefix and os.path.exists(os.path.join(sysconfig.get_path('stdlib'), 'EXTERNALLY-MANAGED')) else 1)" \
+  2>/dev/null && echo 1)
+ifneq ($(wildcard $(VENV)/bin/python),)
+  PYTHON ?= $(VENV)/bin/python
+else ifeq ($(EXTERNALLY_MANAGED),1)
+  PYTHON ?= $(VENV)/bin/python
+else
+  PYTHON ?= $(SYS_PYTHON)
+endif
 # The FMI 2.0 headers come from the installed fmpy package (not vendored); '=' defers the
 # look-up until a compile needs it, i.e. after `deps` has installed fmpy.
 FMI_HEADERS = $(shell $(PYTHON) -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
@@ -69,6 +84,16 @@ all: fmus
 deps: $(DEPS_STAMP)
 $(DEPS_STAMP): python/pyproject.toml
 	@mkdir -p $(BUILD)
+ifeq ($(PYTHON),$(VENV)/bin/python)
+	@if [ ! -x $(VENV)/bin/python ]; then \
+	  echo "$(SYS_PYTHON) is externally managed (PEP 668): installing into a project venv, $(VENV)"; \
+	  $(SYS_PYTHON) -m venv $(VENV) || { \
+	    if command -v apt-get >/dev/null 2>&1 && [ "$$(id -u)" = 0 ]; then \
+	      apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends python3-venv \
+	        && rm -rf $(VENV) && $(SYS_PYTHON) -m venv $(VENV); \
+	    else echo "error: $(SYS_PYTHON) -m venv failed; install the venv module (Debian: apt-get install python3-venv)"; false; fi; }; \
+	fi
+endif
 	$(PYTHON) -m pip install --quiet --disable-pip-version-check -e "python[test]"
 	@touch $@
 
