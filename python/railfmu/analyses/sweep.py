@@ -299,7 +299,7 @@ def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
         raise UnguardedMainError(
             f"sweep() is called at the top level of the script ({where}): its worker processes import the script "
             "again and would run the sweep once more each. Put the call under 'if __name__ == \"__main__\":' "
-            "(README, 'Speed sweeps').")
+            "(README, 'Stability analysis').")
     speeds = speeds_kmh_checked(speeds_kmh)
     path = resolve(fmu)
     if track is not None and not (path.parent / "Track.fmu").exists():
