@@ -223,7 +223,7 @@ def _unguarded_script_call() -> str | None:
 
 class _SignalStop:
     """SIGINT and SIGTERM handlers for the duration of a sweep (main thread only): the first
-    signal raises KeyboardInterrupt where the main thread is, later ones are only counted, so
+    signal raises KeyboardInterrupt where the main thread is, later ones are ignored, so
     that the clean-up after the first (ending the workers) cannot itself be interrupted."""
 
     SIGNALS = (signal.SIGINT, signal.SIGTERM)
