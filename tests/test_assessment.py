@@ -87,7 +87,7 @@ def test_yq_2m_mean_counts_whole_windows_and_refuses_a_coarse_record():
     holds fewer than YQ_MIN_SAMPLES samples is refused, naming H."""
     v, dt = 20.0, 1e-3
     t = np.arange(3000) * dt
-    for k, start in ((1500, 1.0), (1000, 1.0), (899, 1.0), (900, 1.0)):
+    for k, start in ((1500, 1.0), (1000, 1.0), (950, 1.0), (901, 1.0), (900, 1.0), (899, 1.0)):
         y1 = np.zeros_like(t)
         y1[k] = 10.0
         yq, yq2 = yq_maxima(_wheel_record(t, y1), v, start)

@@ -15,7 +15,8 @@ from railfmu.analyses.classify import classify_vehicle
 from railfmu import simulate
 from railfmu.analyses.continuation import Kick, continuation, nonlinear_critical
 from railfmu.analyses.linear import least_damped, linear_critical_speed, linear_system, mode_growth
-from railfmu.analyses.metrics import en14363_indicator, sigmaY_limit, sliding_rms, static_axle_load
+from railfmu.analyses.metrics import (bandpass_filter, butter_bandpass, en14363_indicator, sigmaY_limit, sliding_rms,
+                                      static_axle_load)
 from railfmu.core.validation import speed_grid
 
 KMH = 3.6
@@ -100,6 +101,27 @@ def test_static_axle_load_is_the_fmus_vertical_force_at_rest(vehicle_fmu):
         assert res[f"wheelset[{j}].railFz"][0] == pytest.approx(static_axle_load(fmu=vehicle_fmu), rel=1e-12)
     # and the limit (10 + 2Q0/3)/2 kN for 2Q0 = 136.1 kN
     assert sigmaY_limit(136.1e3) == pytest.approx(1e3 * (10 + 136.1 / 3) / 2)
+
+
+@pytest.mark.parametrize("lo, hi, fs", [(0.2, 4.2, 100.0), (0.1, 4.0, 100.0), (3.0, 7.0, 100.0), (1.0, 5.0, 1000.0)])
+def test_bandpass_filter_is_scipys_butterworth(lo, hi, fs):
+    """The EN filter is written with numpy and LAPACK (so that a sweep worker need not import
+    scipy.signal); scipy.signal's butter(4, band, fs) with sosfilt from the steady state of the
+    first sample is the independent reference: the same frequency response (to 1e-10 of its peak
+    on a grid across the band) and the same output on a noisy record with an offset (to 1e-10 of
+    its peak: round-off of a different summation order). A constant record stays at exactly 0."""
+    from scipy.signal import butter, sosfilt, sosfilt_zi, sosfreqz
+    sos = butter(4, [lo, hi], btype="band", fs=fs, output="sos")
+    num, den, k = butter_bandpass(lo, hi, fs)
+    f = np.linspace(0.01, 0.45 * fs, 400)
+    z = np.exp(-2j * np.pi * f / fs)
+    ours = k * np.prod([(num[0] + num[1] * z + num[2] * z ** 2) / (1 + a1 * z + a2 * z ** 2) for _, a1, a2 in den], axis=0)
+    _, ref = sosfreqz(sos, worN=f, fs=fs)
+    assert np.max(np.abs(ours - ref)) < 1e-10 * np.max(np.abs(ref))
+    x = 3e3 + 1e4 * np.random.default_rng(3).standard_normal(6000)
+    expect, _ = sosfilt(sos, x, zi=sosfilt_zi(sos) * x[0])
+    assert np.max(np.abs(bandpass_filter(x, lo, hi, fs) - expect)) < 1e-10 * np.max(np.abs(expect))
+    assert np.all(bandpass_filter(np.full(500, 7.5e3), lo, hi, fs) == 0.0)
 
 
 def test_sliding_rms_of_a_sine_in_and_out_of_band():

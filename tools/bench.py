@@ -230,9 +230,11 @@ def paper_sweep(duration: float) -> dict:
     # where the pool's time goes besides the cases: a fresh interpreter's imports, and the time
     # until a pool of n spawned workers (with the sweep's worker set-up) answers a no-op
     imports = {}
-    for mod in ("railfmu.analyses.sweep", "scipy.signal"):
-        code = (f"import time, {mod.split('.')[0]}; t = time.perf_counter(); import {mod}; "
-                "print(time.perf_counter() - t)") if mod == "scipy.signal" else \
+    # railfmu's sweep module, the worker's extra import (scipy.linalg's LAPACK) and, for comparison,
+    # scipy.signal, which the EN filter took before it was written with LAPACK
+    for mod in ("railfmu.analyses.sweep", "scipy.linalg.lapack", "scipy.signal"):
+        code = (f"import time, numpy, {mod.split('.')[0]}; t = time.perf_counter(); import {mod}; "
+                "print(time.perf_counter() - t)") if mod.startswith("scipy") else \
                f"import time; t = time.perf_counter(); import {mod}; print(time.perf_counter() - t)"
         imports[mod] = float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
                                             env=dict(os.environ, PYTHONPATH=str(REPO / "python"))).stdout)
@@ -258,8 +260,9 @@ def paper_sweep(duration: float) -> dict:
           f"the cases' own times add up to {serial:.2f} s (longest {max(per_case):.2f} s), so the pool gives "
           f"{serial / wall:.2f} x on {n} cores" + (f"; {len(errors)} cases FAILED" if errors else ""))
     print(f"  where the rest goes: a pool of {n} workers answers after {startup:.2f} s (imports in a fresh "
-          f"interpreter: railfmu's sweep {imports['railfmu.analyses.sweep']:.2f} s, then scipy.signal "
-          f"{imports['scipy.signal']:.2f} s); the cases alone would need {ideal:.2f} s on {n} cores, leaving "
+          f"interpreter: railfmu's sweep {imports['railfmu.analyses.sweep']:.2f} s, then scipy.linalg.lapack "
+          f"{imports['scipy.linalg.lapack']:.2f} s, where scipy.signal would take {imports['scipy.signal']:.2f} s); "
+          f"the cases alone would need {ideal:.2f} s on {n} cores, leaving "
           f"{wall - ideal - startup:.2f} s of imbalance and the main process's own work")
     out = dict(available=True, cases=len(speeds), wall_s=wall, sum_case_s=serial, parallel_speedup=serial / wall,
                failed=len(errors), pool_startup_s=startup, import_s=imports, ideal_wall_s=ideal,

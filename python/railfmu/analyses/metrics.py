@@ -156,6 +156,53 @@ def sigmaY_limit(axle_load: float) -> float:
     return 1e3 * (10.0 + axle_load / 1e3 / 3.0) / 2.0
 
 
+def butter_bandpass(lo: float, hi: float, fs: float, order: int = 4) -> tuple[np.ndarray, np.ndarray, float]:
+    """Digital Butterworth band-pass of `order` (the analogue prototype's order; the filter has
+    2 order poles) between lo and hi Hz at the sampling rate fs (Hz), designed as textbooks and
+    scipy.signal.butter do: prototype poles -exp(i pi m / (2 order)), m = -order+1, -order+3, ...,
+    order-1, band-pass transformation about the pre-warped edges 2 fs tan(pi f / fs), bilinear
+    transformation. Returns the second-order sections' numerator (each 1 - z^-2: one zero at z = 1
+    and one at z = -1), denominators [1, a1, a2] (one per conjugate pole pair) and the gain k."""
+    fs2 = 2.0 * fs
+    w_lo, w_hi = fs2 * math.tan(math.pi * lo / fs), fs2 * math.tan(math.pi * hi / fs)
+    bw, w0 = w_hi - w_lo, math.sqrt(w_lo * w_hi)
+    proto = -np.exp(1j * np.pi * np.arange(-order + 1, order, 2) / (2 * order))
+    half = proto * bw / 2
+    root = np.sqrt(half ** 2 - w0 ** 2)
+    p_analog = np.concatenate([half + root, half - root])
+    p_digital = (fs2 + p_analog) / (fs2 - p_analog)
+    k = float(np.real(bw ** order * fs2 ** order / np.prod(fs2 - p_analog)))
+    upper = p_digital[p_digital.imag > 0]
+    den = np.column_stack([np.ones(len(upper)), -2.0 * upper.real, np.abs(upper) ** 2])
+    return np.array([1.0, 0.0, -1.0]), den, k
+
+
+def bandpass_filter(x: np.ndarray, lo: float, hi: float, fs: float, order: int = 4) -> np.ndarray:
+    """x filtered causally by butter_bandpass(lo, hi, fs, order), started in the steady state of
+    its first sample (as if x had been x[0] for ever: the band-pass then rests at 0). Each section
+    y[n] + a1 y[n-1] + a2 y[n-2] = g (x[n] - x[n-2]) is solved as a unit lower-triangular banded
+    system (LAPACK dtbtrs: forward substitution, the recursion itself), so that no per-sample
+    Python loop runs and scipy.signal, most of a sweep worker's start-up, is not needed."""
+    # scipy.linalg (a third of scipy.signal's import time) only when a run is assessed
+    from scipy.linalg.lapack import dtbtrs
+    num, den, k = butter_bandpass(lo, hi, fs, order)
+    y = np.asarray(x, float)
+    n = len(y)
+    prev = np.full(2, y[0])        # the first section's input before t0: the first sample for ever
+    for j, (_, a1, a2) in enumerate(den):
+        g = k if j == 0 else 1.0
+        xp = np.concatenate([prev, y])
+        r = g * (num[0] * xp[2:] + num[1] * xp[1:-1] + num[2] * xp[:-2])
+        ab = np.zeros((3, n))
+        ab[1, :-1], ab[2, :-2] = a1, a2
+        sol, info = dtbtrs(ab, r[:, None], uplo="L", diag="U")
+        if info != 0:     # pragma: no cover - a unit-diagonal system is never singular
+            raise ArithmeticError(f"dtbtrs info {info}")
+        y = sol[:, 0]
+        prev = np.zeros(2)         # later sections: input 0 before t0 (the first one's rest)
+    return y
+
+
 def sliding_rms(t: np.ndarray, sumY: np.ndarray, speed: float, f0: float, t_from: float | None = None,
                 window_m: float = EN_WINDOW_M, step_m: float = EN_STEP_M, band_hz: float = EN_BAND_HZ):
     """Sliding rms of sum Y (N) band-passed to [max(f0 - band, 0.1), f0 + band] Hz (4th-order
@@ -163,8 +210,6 @@ def sliding_rms(t: np.ndarray, sumY: np.ndarray, speed: float, f0: float, t_from
     settle), in windows of `window_m` travelled at
     `speed` (m/s), stepped by `step_m`, lying within [t_from, t_end]. Returns (window mid
     times (s), rms (N)); empty when no window fits."""
-    # heavy (most of a second to import): loaded on first use, so that `import railfmu` stays light
-    from scipy.signal import butter, sosfilt, sosfilt_zi
     t = np.asarray(t, float)
     y = np.asarray(sumY, float)
     positive("speed", speed, "m/s")
@@ -175,8 +220,7 @@ def sliding_rms(t: np.ndarray, sumY: np.ndarray, speed: float, f0: float, t_from
     if len(t) > 30 and hi > lo:
         # causal filtering (the phase does not change an rms): no end effects in the last window,
         # which is the one assessed; started in the steady state of the first sample
-        sos = butter(4, [lo, hi], btype="band", fs=fs, output="sos")
-        yf, _ = sosfilt(sos, y, zi=sosfilt_zi(sos) * y[0])
+        yf = bandpass_filter(y, lo, hi, fs)
     else:
         yf = y - y.mean()
     n_win = max(int(round(window_m / speed / dt)), 1)

@@ -350,10 +350,10 @@ def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
     return read_sweep(out / CSV_NAME)
 
 
-#: modules every case needs that railfmu does not import up front: imported when a worker starts
-#: (scipy.signal, for the EN 14363 filter, is most of a worker's start-up), so that a case's
-#: elapsed_s is its own time and the first case of each worker is not the slowest
-WORKER_IMPORTS = ("scipy.signal",)
+#: modules every case needs that railfmu does not import up front (scipy.linalg's LAPACK, for the
+#: EN 14363 filter): imported when a worker starts, so that a case's elapsed_s is its own time and
+#: the first case of each worker is not the slowest
+WORKER_IMPORTS = ("scipy.linalg.lapack",)
 
 
 def _worker_init() -> None:
