@@ -3,10 +3,11 @@ group, each a thin layer of argument parsing over one API call: run (railfmu.cli
 stability, report (railfmu.cli.stability); bridge, track, ssp (railfmu.cli.coupled).
 
 Library errors become one ``error:`` line on stderr and exit status 2 (3: a sweep lost a worker;
-130: interrupted)."""
+130 or 143: interrupted by SIGINT or SIGTERM)."""
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 
 from ..analyses.sweep import SweepIncomplete
@@ -32,9 +33,9 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except KeyboardInterrupt:
-        print("\ninterrupted", file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as exc:      # a sweep's SweepInterrupted names its signal and its rows
+        print(f"\n{exc}" if str(exc) else "\ninterrupted", file=sys.stderr)
+        return 128 + getattr(exc, "signum", signal.SIGINT)
     except SweepIncomplete as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 3
