@@ -150,6 +150,56 @@ def test_signal_to_the_main_process_ends_the_sweep_and_its_workers(tmp_path, veh
     assert sorted(float(r["speed_kmh"]) for r in read_rows(csv_path)[1]) == [160.0 + 20 * k for k in range(8)]
 
 
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_sigterm_ends_a_sweep_on_a_dask_cluster(tmp_path, vehicle_fmu):
+    """The same on the Dask path: a script runs a sweep on a LocalCluster it started; SIGTERM to
+    the script once a row is written cancels the cluster's unfinished tasks, the sweep raises
+    SweepInterrupted (exit 143 here), the row stays, the cluster's processes end, and the local
+    pool then finishes the sweep."""
+    pytest.importorskip("distributed")
+    out = tmp_path / "sweep"
+    script = tmp_path / "dask_sweep.py"
+    script.write_text(
+        "import sys\nfrom distributed import LocalCluster\n"
+        "from railfmu.analyses.sweep import SweepInterrupted, sweep\n\n"
+        "if __name__ == '__main__':\n"
+        "    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None) as c:\n"
+        "        try:\n"
+        f"            sweep([160.0 + 20 * k for k in range(8)], {str(out)!r}, duration=20.0, fmu={str(vehicle_fmu)!r},\n"
+        "                  scheduler=c.scheduler_address, progress=False)\n"
+        "        except SweepInterrupted as exc:\n"
+        "            print(exc, file=sys.stderr)\n"
+        "            sys.exit(128 + exc.signum)\n")
+    proc = subprocess.Popen([sys.executable, str(script)], env=_env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True, start_new_session=True)
+    deadline = time.monotonic() + 120
+    try:
+        while len(_data_lines(out / CSV_NAME)) < 1:
+            assert proc.poll() is None, f"the sweep ended before it could be interrupted: {proc.stderr.read()!r}"
+            assert time.monotonic() < deadline, "the sweep wrote no row within 120 s"
+            time.sleep(0.02)
+        family = _children(proc.pid)
+        family += [g for c in family for g in _children(c)]
+        t0 = time.monotonic()
+        os.kill(proc.pid, signal.SIGTERM)
+        _, err = proc.communicate(timeout=30)
+        took = time.monotonic() - t0
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    assert proc.returncode == 143 and "resume" in err and "Traceback" not in err, err
+    assert took < 15, f"took {took:.1f} s to stop"
+    deadline = time.monotonic() + 10
+    while any(_alive(w) for w in family) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert family and not [w for w in family if _alive(w)], "cluster processes left running"
+    before = _data_lines(out / CSV_NAME)
+    assert 1 <= len(before) < 8
+    rows = sweep([160.0 + 20 * k for k in range(8)], out, duration=20.0, workers=2, fmu=vehicle_fmu, progress=False)
+    assert len(rows) == 8 and _data_lines(out / CSV_NAME)[:len(before)] == before
+
+
 def test_unguarded_script_is_refused_with_what_to_do(tmp_path, vehicle_fmu):
     """A script that calls sweep() at its top level, without the __main__ guard, would be run again
     by each spawned worker: refused before any worker starts, naming the guard; the same script
