@@ -14,9 +14,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from railfmu.analyses.assessment import track_summary, yq_maxima
 from railfmu.analyses.classify import LABELS
 from railfmu.analyses.sweep import sweep
 from railfmu.analyses.sweep_table import CSV_NAME, read_rows, read_sweep
+from railfmu.core.errors import ParameterError
+from railfmu.cosim.trains import TrackSpec, cosimulate, truck_centre_offset
 
 ROOT = Path(__file__).resolve().parents[1]
 FIRST_COLUMNS = ["speed_kmh", "max_abs_q1_mm", "rms_q1_mm", "flange_contact", "frequency_hz", "motion"]
@@ -72,6 +75,147 @@ def test_sweep_resumes_after_kill_without_losing_or_duplicating_rows(tmp_path, v
     # a third run has nothing left to do and changes nothing
     again = subprocess.run(args, env=_env(), capture_output=True, text=True, timeout=60)
     assert again.returncode == 0 and _data_lines(csv_path) == after
+
+
+def _children(pid: int) -> list[int]:
+    """Live (not zombie) processes whose parent is `pid` (Linux /proc)."""
+    out = []
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                stat = (d / "stat").read_text()
+            except OSError:
+                continue
+            state, ppid = stat[stat.rindex(")") + 2:].split()[:2]
+            if int(ppid) == pid and state != "Z":
+                out.append(int(d.name))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return False
+    return stat[stat.rindex(")") + 2] != "Z"
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+@pytest.mark.parametrize("signals, code", [((signal.SIGINT, signal.SIGINT), 130), ((signal.SIGTERM,), 143)],
+                         ids=["sigint-twice", "sigterm"])
+def test_signal_to_the_main_process_ends_the_sweep_and_its_workers(tmp_path, vehicle_fmu, signals, code):
+    """As a batch system does: the signal goes to the sweeping process alone, once the first row is
+    written (a second SIGINT right after the first, as an impatient user sends). The sweep exits
+    within seconds with 128 + the signal, keeps its rows, leaves no worker running and no leaked
+    semaphore, and the same command then finishes the rest."""
+    out = tmp_path / "sweep"
+    args = _cli("sweep", "--from", "160", "--to", "300", "--step", "20", "--duration", "20", "--out", str(out),
+                "--workers", "2", "--no-progress")
+    proc = subprocess.Popen(args, env=_env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    csv_path = out / CSV_NAME
+    deadline = time.monotonic() + 90
+    try:
+        while len(_data_lines(csv_path)) < 1:
+            assert proc.poll() is None, f"the sweep ended before it could be interrupted: {proc.stderr.read()!r}"
+            assert time.monotonic() < deadline, "the sweep wrote no row within 90 s"
+            time.sleep(0.01)
+        workers = _children(proc.pid)
+        t0 = time.monotonic()
+        for k, sig in enumerate(signals):
+            if k:
+                time.sleep(0.02)
+            os.kill(proc.pid, sig)
+        _, err = proc.communicate(timeout=15)
+        took = time.monotonic() - t0
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    assert proc.returncode == code, err
+    assert took < 10, f"took {took:.1f} s to stop"
+    assert "resume" in err and "Traceback" not in err and "leaked" not in err, err
+    assert len(workers) >= 2                          # the pool was running (plus the resource tracker)
+    deadline = time.monotonic() + 5
+    while any(_alive(w) for w in workers) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not [w for w in workers if _alive(w)], "worker processes left running"
+    before = _data_lines(csv_path)
+    assert 1 <= len(before) < 8
+
+    done = subprocess.run(args, env=_env(), capture_output=True, text=True, timeout=180)
+    assert done.returncode == 0, done.stderr
+    after = _data_lines(csv_path)
+    assert after[:len(before)] == before
+    assert sorted(float(r["speed_kmh"]) for r in read_rows(csv_path)[1]) == [160.0 + 20 * k for k in range(8)]
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_sigterm_ends_a_sweep_on_a_dask_cluster(tmp_path, vehicle_fmu):
+    """The same on the Dask path: a script runs a sweep on a LocalCluster it started; SIGTERM to
+    the script once a row is written cancels the cluster's unfinished tasks, the sweep raises
+    SweepInterrupted (exit 143 here), the row stays, the cluster's processes end, and the local
+    pool then finishes the sweep."""
+    pytest.importorskip("distributed")
+    out = tmp_path / "sweep"
+    script = tmp_path / "dask_sweep.py"
+    script.write_text(
+        "import sys\nfrom distributed import LocalCluster\n"
+        "from railfmu.analyses.sweep import SweepInterrupted, sweep\n\n"
+        "if __name__ == '__main__':\n"
+        "    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None) as c:\n"
+        "        try:\n"
+        f"            sweep([160.0 + 20 * k for k in range(8)], {str(out)!r}, duration=20.0, fmu={str(vehicle_fmu)!r},\n"
+        "                  scheduler=c.scheduler_address, progress=False)\n"
+        "        except SweepInterrupted as exc:\n"
+        "            print(exc, file=sys.stderr)\n"
+        "            sys.exit(128 + exc.signum)\n")
+    proc = subprocess.Popen([sys.executable, str(script)], env=_env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True, start_new_session=True)
+    deadline = time.monotonic() + 120
+    try:
+        while len(_data_lines(out / CSV_NAME)) < 1:
+            assert proc.poll() is None, f"the sweep ended before it could be interrupted: {proc.stderr.read()!r}"
+            assert time.monotonic() < deadline, "the sweep wrote no row within 120 s"
+            time.sleep(0.02)
+        family = _children(proc.pid)
+        family += [g for c in family for g in _children(c)]
+        t0 = time.monotonic()
+        os.kill(proc.pid, signal.SIGTERM)
+        _, err = proc.communicate(timeout=30)
+        took = time.monotonic() - t0
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    assert proc.returncode == 143 and "resume" in err and "Traceback" not in err, err
+    assert took < 15, f"took {took:.1f} s to stop"
+    deadline = time.monotonic() + 10
+    while any(_alive(w) for w in family) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert family and not [w for w in family if _alive(w)], "cluster processes left running"
+    before = _data_lines(out / CSV_NAME)
+    assert 1 <= len(before) < 8
+    rows = sweep([160.0 + 20 * k for k in range(8)], out, duration=20.0, workers=2, fmu=vehicle_fmu, progress=False)
+    assert len(rows) == 8 and _data_lines(out / CSV_NAME)[:len(before)] == before
+
+
+def test_unguarded_script_is_refused_with_what_to_do(tmp_path, vehicle_fmu):
+    """A script that calls sweep() at its top level, without the __main__ guard, would be run again
+    by each spawned worker: refused before any worker starts, naming the guard; the same script
+    with the guard runs."""
+    body = (f"from railfmu.analyses.sweep import sweep\n"
+            f"rows = sweep([250.0], {str(tmp_path / 'out')!r}, duration=1.0, window=0.5, workers=1, "
+            f"fmu={str(vehicle_fmu)!r}, progress=False)\nprint(len(rows))\n")
+    bad = tmp_path / "unguarded.py"
+    bad.write_text(body)
+    r = subprocess.run([sys.executable, str(bad)], env=_env(), capture_output=True, text=True, timeout=120)
+    assert r.returncode != 0 and 'if __name__ == "__main__":' in r.stderr and "unguarded.py:2" in r.stderr
+    assert not (tmp_path / "out").exists()
+    good = tmp_path / "guarded.py"
+    good.write_text('if __name__ == "__main__":\n' + "".join("    " + line + "\n" for line in body.splitlines()))
+    r = subprocess.run([sys.executable, str(good)], env=_env(), capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and r.stdout.strip() == "1", r.stderr
 
 
 def test_partly_written_line_is_dropped_and_its_case_rerun(tmp_path, vehicle_fmu):
@@ -263,3 +407,21 @@ def test_window_metrics_of_a_constructed_run():
     assert row["sigmaY_limit_kN"] == pytest.approx(sigmaY_limit(axle) / 1e3)
     assert row["sigmaY_rms_kN"] == pytest.approx(10.0 / np.sqrt(2), rel=0.03)
     assert window_metrics(_constructed_run(True), 250.0, 10.0, axle, d)["hunting"]
+
+
+def test_track_sweep_safety_figures_do_not_depend_on_the_output_interval(tmp_path, vehicle_fmu):
+    """Y/Q is made of flange impacts a few ms long and its 2 m mean spans 29 ms at 250 km/h, so a
+    10 ms record cannot resolve either (from one, the 2 m mean comes out about 10 times too large
+    in this case). The sweep takes them from every communication step, as the track command does:
+    at 10 ms and at 1 ms output the rows carry the figures of track_summary over the same
+    co-simulation, to the bit; a record too coarse for 2 m is refused."""
+    dur, win = 6.0, 3.0
+    r = cosimulate(1, 250.0, dur, track=TrackSpec(spectrum="low", seed=1), H=1e-3, fmu_dir=Path(vehicle_fmu).parent)
+    ref = track_summary(r, dur - win, truck_centre_offset({}))["vehicles"][0]
+    assert ref["max_YQ"] > 1.0                      # flange impacts in the window: the case tests something
+    for dt in (0.01, 0.001):
+        rows = sweep([250.0], tmp_path / f"s{dt}", duration=dur, window=win, output_interval=dt, track="low",
+                     seeds=[1], workers=1, fmu=vehicle_fmu, progress=False)
+        assert rows["max_YQ"][0] == ref["max_YQ"] and rows["max_YQ_2m_mean"][0] == ref["max_YQ_2m_mean"], dt
+    with pytest.raises(ParameterError, match="smaller H"):
+        yq_maxima(r.vehicles[0][::10], r.info["speed"], dur - win)

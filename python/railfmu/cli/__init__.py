@@ -3,7 +3,8 @@ per command group, each a thin layer of argument parsing over one API call: run 
 sweep, stability, report (railfmu.cli.stability); bridge, track, ssp (railfmu.cli.coupled).
 
 Library errors become one ``error:`` line on stderr and exit status 2 (3: a sweep lost a worker;
-130: interrupted); warnings print as one ``warning:`` line, without a source line."""
+130 or 143: interrupted by SIGINT or SIGTERM); warnings print as one ``warning:`` line, without a
+source line."""
 from __future__ import annotations
 
 import signal
@@ -55,12 +56,11 @@ def main(argv: list[str] | None = None) -> int:
     previous = signal.signal(signal.SIGTERM, raise_terminated) if in_main else None
     try:
         return args.func(args)
-    except Terminated:
-        print("\nerror: terminated (SIGTERM); what was finished is kept", file=sys.stderr)
-        return 143
-    except KeyboardInterrupt:
-        print("\nerror: interrupted; what was finished is kept", file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as exc:      # Ctrl-C, SIGTERM (Terminated), or a sweep's SweepInterrupted
+        signum = getattr(exc, "signum", signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT)
+        what = str(exc) or ("terminated (SIGTERM)" if signum == signal.SIGTERM else "interrupted")
+        print(f"\nerror: {what}; what was finished is kept", file=sys.stderr)
+        return 128 + signum
     except SweepIncomplete as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 3

@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import signal
 import sys
 from pathlib import Path
 from typing import Sequence
@@ -66,9 +67,12 @@ def cmd_sweep(args: argparse.Namespace) -> int:
                          progress=progress_on(args), retry_failed=args.retry_failed, track=args.track,
                          seeds=seeds, **extra)
         except KeyboardInterrupt as exc:
+            for sig in (signal.SIGINT, signal.SIGTERM):  # the command is ending: a further signal must not cut it short
+                signal.signal(sig, signal.SIG_IGN)
             print(f"\nerror: interrupted; the finished rows are in {out / CSV_NAME}: run the same command to resume",
                   file=sys.stderr)
-            return 143 if isinstance(exc, Terminated) else 130
+            # a sweep's SweepInterrupted names its signal; SIGTERM outside it arrives as Terminated
+            return 128 + getattr(exc, "signum", signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT)
     order = sorted(range(len(rows)), key=lambda k: (rows["case"][k].split(";")[1:], rows["speed_kmh"][k]))
     track = "Wz_lateral" in (rows.dtype.names or ())
     print(f"{'case':<40} {'motion':<9} {'max|q1| mm':>10} {'f Hz':>6} {'flange':>6}"
