@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[1]
 #: a plain decimal number as a CSV cell or an XML attribute may hold it (Python's float repr, an int)
 NUMBER = re.compile(r"-?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?")
 #: CSV columns that hold words, not numbers
-TEXT_COLUMNS = {"case", "motion", "error", "flange_wheelsets"}
+TEXT_COLUMNS = {"case", "motion", "error", "flange_wheelsets", "column", "unit"}  # column, unit: the units files
 #: SSD attributes whose value is an xs:double or xs:int
 SSD_NUMERIC = {"startTime", "stopTime", "stepSize", "relativeTolerance", "baseStepSize", "numWorkerThreads", "value"}
 

@@ -19,7 +19,7 @@ from ..core.validation import positive
 from ..core.units import KMH
 from ..cosim.trains import BRIDGE_RECORD, VEHICLE_SPACING, CosimResult, cosimulate, start_values_of
 from .assessment import (DECK_LIMIT_BALLASTED, YQ_ACCEPTANCE, bridge_frequencies, deck_acceleration, nadal_limit,
-                         resonance_speeds, sliding_mean, wheel_safety, y_over_q, yq_maxima)
+                         resonance_speeds, wheel_safety, yq_maxima)
 
 #: the vehicle outputs a bridge summary reads (wheel loads and forces)
 WHEEL_RECORD = ([f"wheelset[{j}].{s}" for j in WHEELSETS for s in ("P_1", "P_2", "P_h1", "P_h2", "F_y1", "F_y2")]
