@@ -134,7 +134,18 @@ $(foreach f,$(FMUS),$(eval $(call FMU_template,$(f),$(BUILD),)))
 endif
 $(eval $(call KERNEL_template,$(BUILD)))
 
-fmus: $(DEPS_STAMP) $(foreach f,$(FMUS),$(BUILD)/$(f).fmu)
+fmus: $(DEPS_STAMP) $(foreach f,$(FMUS),$(BUILD)/$(f).fmu) $(BUILD)/cosim/cosim_loop.so
+
+# the co-simulation master's compiled loop (README.md, "The compiled co-simulation loop"), loaded
+# by railfmu.cosim with ctypes from beside the FMUs; $(1) output dir, $(2) extra CFLAGS
+COSIM_SRC := fmu_src/cosim/cosim_loop.c
+COSIM_HDR := fmu_src/cosim/cosim_loop.h
+define COSIM_template
+$(1)/cosim/cosim_loop.so: $(COSIM_SRC) $(COSIM_HDR) $(1)/build-flags | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	$$(CC) $$(CFLAGS_FMU) $(2) -Ifmu_src/cosim -I$$(FMI_HEADERS) -shared -o $$@ $(COSIM_SRC) -lm
+endef
+$(eval $(call COSIM_template,$(BUILD),))
 
 # the main job: the stability report with the paper's settings (160-300 km/h every 10 km/h, 180 s
 # each, plus the linear analysis and the continuations in speed; ~1-2 min on 2 cores); the sweep
@@ -214,10 +225,11 @@ $(eval $(call KERNEL_template,$(SAN)))
 $(SAN)/tests/fmi_driver: $(DRIVER_SRC) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CWARN) $(SAN_CFLAGS) $(FPCONTRACT) -I$(FMI_HEADERS) -o $@ $< $(DRIVER_LIBS)
-test-sanitize: $(DEPS_STAMP) $(foreach f,$(FMUS),$(SAN)/$(f).fmu) $(SAN)/tests/fmi_driver
+$(eval $(call COSIM_template,$(SAN),$$(SAN_CFLAGS)))
+test-sanitize: $(DEPS_STAMP) $(foreach f,$(FMUS),$(SAN)/$(f).fmu) $(SAN)/tests/fmi_driver $(SAN)/cosim/cosim_loop.so
 	RAILFMU_FMU_DIR=$(SAN) RAILFMU_SANITIZE=1 LD_PRELOAD="$$($(CC) -print-file-name=libasan.so)" \
 	ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-	    $(PYTHON) -m pytest -q -p no:cacheprovider tests/test_fmi_conformance.py
+	    $(PYTHON) -m pytest -q -p no:cacheprovider tests/test_fmi_conformance.py tests/test_compiled_loop.py
 
 # libFuzzer: one target per FMU, linked with its sources; FUZZ_TIME seconds in all (split evenly)
 FUZZ_TIME   ?= 60
