@@ -295,6 +295,12 @@ class Instance(abc.ABC):
         fmi2LastSuccessfulTime (it may lie inside the discarded step); else the current time."""
         return self._discarded_at if self.status == DISCARDED else self.time
 
+    def call_failed(self, exc: FMICallException, t: float) -> SimulationError:
+        """The SimulationError of an FMI call of this instance that another caller made (the
+        compiled co-simulation loop) and that failed at `t` (s), with the status set as if the
+        call had been made here."""
+        return self._failure(exc, t)
+
     def _failure(self, exc: FMICallException, t: float) -> SimulationError:
         self._stepping = False
         what = str(exc).rstrip(".")

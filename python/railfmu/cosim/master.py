@@ -20,7 +20,9 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
+from ..core.errors import ParameterError
 from ..core.validation import close_matches, one_of, positive, positive_int
+from .compiled import CompiledLoop, check_loop, fmi2_instance, load_library, unavailable_reason
 
 
 class CouplingError(ValueError):
@@ -123,14 +125,27 @@ class Master:
     components: the instances (FMUComponent, ProfileComponent), stepped in this order by
     Gauss-Seidel. connections: output -> input couplings (validated, see validate_connections).
     H: communication step, s. method: "gauss-seidel" or "jacobi". record: per instance, the
-    outputs to record (default: every output that is connected, plus none else)."""
+    outputs to record (default: every output that is connected, plus none else). loop: which
+    loop takes the steps: "python" (the reference path, any component), "compiled"
+    (railfmu.cosim.compiled: FMI 2.0 FMUs only, bit-identical results) or "auto" (the compiled
+    one whenever it can run the system)."""
 
     METHODS = ("gauss-seidel", "jacobi")
+    #: "auto": the compiled loop when it can run the system (every component an FMI 2.0 FMU, a
+    #: method it runs, the library built), else the Python loop, the reference path
+    LOOPS = ("auto", "compiled", "python")
+    #: steps per call of the compiled loop (between them Python sees signals such as Ctrl-C)
+    COMPILED_CHUNK = 1000
 
     def __init__(self, components: Sequence, connections: Sequence[Connection], H: float = 1e-3,
-                 method: str = "gauss-seidel", record: Mapping[str, Sequence[str]] | None = None):
+                 method: str = "gauss-seidel", record: Mapping[str, Sequence[str]] | None = None,
+                 loop: str = "auto"):
         positive("H", H, "s")
         one_of("method", method, self.METHODS)
+        one_of("loop", loop, self.LOOPS)
+        check_loop(loop, method)
+        self.loop = loop
+        self.loop_used: str | None = None
         names = [c.name for c in components]
         dup = {n for n in names if names.count(n) > 1}
         if dup:
@@ -183,12 +198,14 @@ class Master:
             step_finished: Callable[[float], None] | None = None) -> dict[str, np.ndarray]:
         """Run from t0 for `duration` s (a whole number of steps H, rounded to the nearest).
         Returns, per instance, a structured array with 'time' (s) and its recorded outputs,
-        sampled every `record_every` steps (t0 included). Raises SimulationError, naming the
-        instance and with its own log lines, when a component fails."""
+        sampled every `record_every` steps (t0 included). step_finished(t), if given, is called
+        after each step with its end time t (s). Raises SimulationError, naming the instance and
+        with its own log lines, when a component fails. ``loop_used`` says afterwards which loop
+        ran the steps ("compiled" or "python")."""
         positive("duration", duration, "s")
         positive_int("record_every", record_every)
         n_steps = max(1, int(round(duration / self.H)))
-        H, comps = self.H, self.components
+        comps = self.components
         Y = np.zeros(self._ny)
         rows = np.empty((n_steps // record_every + 1, self._ny))
         times = np.empty(rows.shape[0])
@@ -203,27 +220,12 @@ class Master:
                 c.exit_init()
                 c.get_outputs(Y[sl])
             times[0], rows[0] = t0, Y
-            r = 1
-            gauss_seidel = self.method == "gauss-seidel"
-            for k in range(n_steps):
-                t = t0 + k * H
-                if gauss_seidel:
-                    for c, idx, sl in inputs:
-                        c.set_inputs(Y[idx])
-                        c.do_step(t, H)
-                        c.get_outputs(Y[sl])
-                else:
-                    for c, idx, _ in inputs:
-                        c.set_inputs(Y[idx])
-                    for c, _, _ in inputs:
-                        c.do_step(t, H)
-                    for c, _, sl in inputs:
-                        c.get_outputs(Y[sl])
-                if (k + 1) % record_every == 0:
-                    times[r], rows[r] = t0 + (k + 1) * H, Y
-                    r += 1
-                if step_finished is not None:
-                    step_finished(t + H)
+            compiled = self._compiled_loop(t0, Y, rows, times, record_every)
+            self.loop_used = "python" if compiled is None else "compiled"
+            if compiled is None:
+                r = self._run_python(inputs, t0, n_steps, record_every, Y, rows, times, step_finished)
+            else:
+                r = self._run_compiled(compiled, t0, n_steps, step_finished)
         finally:
             for c in comps.values():
                 c.close()
@@ -239,3 +241,60 @@ class Master:
                 a[n] = rows[:, sl.start + self._outputs[name].index(n)]
             out[name] = a
         return out
+
+    def _run_python(self, inputs: list, t0: float, n_steps: int, record_every: int, Y: np.ndarray,
+                    rows: np.ndarray, times: np.ndarray, step_finished: Callable[[float], None] | None) -> int:
+        """The steps in Python, the reference path (any component); returns the rows filled."""
+        H = self.H
+        r = 1
+        gauss_seidel = self.method == "gauss-seidel"
+        for k in range(n_steps):
+            t = t0 + k * H
+            if gauss_seidel:
+                for c, idx, sl in inputs:
+                    c.set_inputs(Y[idx])
+                    c.do_step(t, H)
+                    c.get_outputs(Y[sl])
+            else:
+                for c, idx, _ in inputs:
+                    c.set_inputs(Y[idx])
+                for c, _, _ in inputs:
+                    c.do_step(t, H)
+                for c, _, sl in inputs:
+                    c.get_outputs(Y[sl])
+            if (k + 1) % record_every == 0:
+                times[r], rows[r] = t0 + (k + 1) * H, Y
+                r += 1
+            if step_finished is not None:
+                step_finished(t + H)
+        return r
+
+    def _compiled_loop(self, t0: float, Y: np.ndarray, rows: np.ndarray, times: np.ndarray,
+                       record_every: int) -> CompiledLoop | None:
+        """The compiled loop over the instantiated components, when `loop` allows it and every
+        component is an FMI 2.0 FMU; None for the Python path (loop "compiled" raises instead)."""
+        if self.loop == "python" or unavailable_reason(self.method) is not None:
+            return None
+        instances = [fmi2_instance(c) for c in self.components.values()]
+        if any(inst is None for inst in instances):
+            if self.loop == "compiled":
+                names = [n for n, inst in zip(self.components, instances) if inst is None]
+                raise ParameterError(f"loop = 'compiled': {', '.join(names)} {'is' if len(names) == 1 else 'are'} "
+                                     "not an FMI 2.0 FMU (use loop = 'auto' or 'python')", "loop")
+            return None
+        names = list(self.components)
+        return CompiledLoop(load_library(), instances, [self._inputs[n] for n in names],
+                            [self._in_idx[n] for n in names], [self._outputs[n] for n in names],
+                            [self._slices[n].start for n in names], jacobi=self.method == "jacobi",
+                            t0=t0, H=self.H, Y=Y, rows=rows, times=times, record_every=record_every)
+
+    def _run_compiled(self, loop: CompiledLoop, t0: float, n_steps: int,
+                      step_finished: Callable[[float], None] | None) -> int:
+        """The steps in the compiled loop, in chunks (so that Ctrl-C is seen between them), or
+        one at a time when step_finished is to be called after each; returns the rows filled."""
+        chunk = 1 if step_finished is not None else self.COMPILED_CHUNK
+        for k in range(0, n_steps, chunk):
+            loop.run(min(k + chunk, n_steps))
+            if step_finished is not None:
+                step_finished(t0 + k * self.H + self.H)
+        return loop.rows_filled
