@@ -88,10 +88,12 @@ def unavailable_reason(method: str) -> str | None:
 
 
 def fmi2_instance(component: object) -> FMI2Instance | None:
-    """The instantiated FMI 2.0 instance a component steps, or None (a Python component, an
-    FMU of another FMI version)."""
+    """The instantiated FMI 2.0 instance a component steps (an FMI2Instance, or any object with
+    its ``fmi_version``, ``slave``, ``time``, ``value_references`` and ``call_failed``), or None
+    (a Python component, an FMU of another FMI version)."""
     inst = getattr(component, "instance", None)
-    return inst if isinstance(inst, FMI2Instance) and inst.slave is not None else None
+    ok = getattr(inst, "fmi_version", None) == FMI2Instance.fmi_version and getattr(inst, "slave", None) is not None
+    return inst if ok else None
 
 
 def _address(slave, name: str) -> int:
