@@ -24,6 +24,10 @@ is asserted.
    Platform's engine, for 1 and 4 vehicles: its wall time (FMUs stepped in the calling thread, as
    the SSD asks, and in libcosim's default thread pool) against railfmu.cosim's Jacobi run, and
    how far the two agree.
+7. The co-simulation master's loops, CPU time (ms) per simulated second at H = 1 ms for 1, 4
+   and 16 vehicles crossing the bridge: its Python loop and its compiled loop
+   (railfmu.cosim.compiled), Gauss-Seidel and Jacobi, and libcosim on the same SSP (Jacobi, FMUs
+   stepped in the calling thread); whether the two loops' records are bit-identical.
 Writes everything to --json (build/bench.json).
 """
 from __future__ import annotations
@@ -365,17 +369,107 @@ def libcosim_ssp(repeat: int, sizes=(1, 4)) -> dict:
     return dict(available=True, runs=out)
 
 
+# ----------------------------------------------------------------------- 7. the master's loops ----
+def cpu_of(fn: Callable[[], object], repeat: int) -> float:
+    """Smallest CPU time (s, every thread of the process) of `repeat` calls."""
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.process_time()
+        fn()
+        best = min(best, time.process_time() - t0)
+    return best
+
+
+def master_loops(repeat: int, sizes=(1, 4, 16)) -> dict:
+    section(f"7. the co-simulation master's loops, {SPEED:g} km/h, H = 1 ms, until the last wheelset has left the "
+            "bridge: CPU ms per simulated second (the stepping only: less the setup of a one-step run)")
+    import warnings
+    import xml.etree.ElementTree as ET
+    import zipfile
+    from railfmu.cosim import Master, build_system
+    from railfmu.cosim.compiled import load_library
+    from railfmu.cosim.ssp import write_ssp
+    from railfmu.core.units import KMH
+    if load_library() is None:
+        print("  the compiled loop is not built (make fmus)")
+        return dict(available=False)
+    try:
+        from libcosimpy.CosimExecution import CosimExecution
+        from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+        log_output_level(CosimLogLevel.FATAL)
+    except ImportError as exc:
+        print(f"  libcosim not available: {exc}")
+        CosimExecution = None
+    H = 1e-3
+    out = {}
+    with tempfile.TemporaryDirectory() as tmp, warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for n in sizes:
+            ssp = write_ssp(Path(tmp) / f"train{n}.ssp", n, SPEED, bridge=True, H=H)
+            with zipfile.ZipFile(ssp) as z:
+                root = ET.fromstring(z.read("SystemStructure.ssd"))
+            stop = float(root.find("{http://ssp-standard.org/SSP1/SystemStructureDescription}DefaultExperiment")
+                         .get("stopTime"))
+            record = {"bridge": ["midspan.z"], **{f"vehicle{k + 1:02d}": ["wheelset[1].railFz"] for k in range(n)}}
+            row: dict = dict(duration_s=stop)
+            results = {}
+
+            def setup(method: str = "gauss-seidel") -> None:
+                comps, conns, _ = build_system(n, SPEED / KMH, bridge=True)
+                Master(comps, conns, H=H, method=method, loop="compiled", record=record).run(H)
+            row["setup_ms"] = 1e3 * cpu_of(setup, repeat)          # instantiate, initialise, one step, free
+            for method in ("gauss-seidel", "jacobi"):
+                for loop in ("python", "compiled"):
+                    def run(loop=loop, method=method):
+                        comps, conns, _ = build_system(n, SPEED / KMH, bridge=True)
+                        m = Master(comps, conns, H=H, method=method, loop=loop, record=record)
+                        results[loop, method] = m.run(stop)
+                    total = cpu_of(run, repeat)
+                    row[f"{loop}_{method}_ms_per_s"] = 1e3 * total / stop
+                    row[f"{loop}_{method}_stepping_ms_per_s"] = (1e3 * total - row["setup_ms"]) / stop
+                same = all(results["python", method][k].tobytes() == results["compiled", method][k].tobytes()
+                           for k in record)
+                row[f"bit_identical_{method}"] = same
+            if CosimExecution is not None:
+                def libcosim():
+                    ex = CosimExecution.from_ssp_file(str(ssp))
+                    t0 = time.process_time()
+                    ex.simulate_until(int(round(stop * 1e9)))
+                    return time.process_time() - t0
+                libcosim()
+                row["libcosim_jacobi_ms_per_s"] = 1e3 * min(libcosim() for _ in range(repeat)) / stop
+            out[n] = row
+            lc = row.get("libcosim_jacobi_ms_per_s", float("nan"))
+            st = {k: row[f"{k}_stepping_ms_per_s"] for k in ("python_gauss-seidel", "python_jacobi",
+                                                               "compiled_gauss-seidel", "compiled_jacobi")}
+            print(f"  {n:2d} vehicles, {stop:.3f} s (setup {row['setup_ms']:.1f} ms), stepping only: Python loop GS "
+                  f"{st['python_gauss-seidel']:6.1f}, Jacobi {st['python_jacobi']:6.1f}; compiled GS "
+                  f"{st['compiled_gauss-seidel']:6.1f}, Jacobi {st['compiled_jacobi']:6.1f}; libcosim Jacobi {lc:6.1f}; "
+                  f"with setup: compiled GS {row['compiled_gauss-seidel_ms_per_s']:6.1f}; bit-identical "
+                  f"{'yes' if row['bit_identical_gauss-seidel'] and row['bit_identical_jacobi'] else 'NO'}")
+    return dict(available=True, H_s=H, runs=out)
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--stepper", type=Path, default=REPO / "build" / "bench" / "bench_stepper")
     ap.add_argument("--json", type=Path, default=REPO / "build" / "bench.json")
     ap.add_argument("--quick", action="store_true", help="short runs (checks that the bench works; figures are rough)")
+    ap.add_argument("--only", choices=["master_loops"], help="run one section only, merged into --json")
     a = ap.parse_args(argv)
-    if not a.stepper.exists():
+    if a.only is None and not a.stepper.exists():
         raise SystemExit(f"{a.stepper} does not exist: `make bench` builds it")
     duration = 6.0 if a.quick else 60.0
     repeat = 1 if a.quick else 3
     info = machine()
+    if a.only == "master_loops":
+        res = json.loads(a.json.read_text()) if a.json.exists() else dict(machine=info)
+        res["master_loops"] = master_loops(1 if a.quick else 3, (1, 4) if a.quick else (1, 4, 16))
+        res["master_loops"]["machine"] = info
+        a.json.parent.mkdir(parents=True, exist_ok=True)
+        a.json.write_text(json.dumps(res, indent=2))
+        print(f"\nwrote {a.json}")
+        return 0
     print(f"machine: {info['cpu']}, {info['cores']} cores, {info['system']}; {info['compiler']}; "
           f"python {info['python']}, numpy {info['numpy']}, scipy {info['scipy']}, fmpy {info['fmpy']}; "
           f"load average {info['load_average'][0]:.2f}")
@@ -388,6 +482,7 @@ def main(argv: list[str] | None = None) -> int:
     res["sweep"] = paper_sweep(duration)
     res["coupling"] = coupling(1 if a.quick else 2, (1, 2, 4) if a.quick else (1, 2, 4, 8, 16))
     res["libcosim_ssp"] = libcosim_ssp(1 if a.quick else 5)
+    res["master_loops"] = master_loops(1 if a.quick else 3, (1, 4) if a.quick else (1, 4, 16))
     res["machine"]["load_average_end"] = list(os.getloadavg())
     res["bench_wall_s"] = time.perf_counter() - t0
     a.json.parent.mkdir(parents=True, exist_ok=True)
