@@ -15,6 +15,7 @@ from fmpy.fmi1 import FMICallException
 
 from railfmu.core.errors import ParameterError, SimulationError
 from railfmu.cosim import Connection, Master, ProfileComponent, TrackSpec, Variable, build_system, cosimulate
+from railfmu.cosim import compiled as cl          # its ctypes structures, to build a system by hand
 from railfmu.cosim.compiled import library_path, load_library
 
 pytestmark = pytest.mark.skipif(load_library() is None, reason="the compiled loop is not built (make fmus)")
@@ -320,3 +321,37 @@ def test_the_same_calls_in_the_same_order_and_the_same_stop(method, statuses):
     assert (errors["python"] is not None) == fails
     if not fails:
         assert_bit_identical(results["python"], results["compiled"])
+
+
+@pytest.mark.parametrize("fault", ["source outside Y", "H = 0", "too few rows", "no doStep", "k_to before k"])
+def test_an_inconsistent_system_is_refused_before_any_call(fault):
+    """cl_run checks the whole system first: an inconsistent one returns CL_BAD_ARGUMENTS with
+    no FMI call made and nothing written."""
+    log: list = []
+    fmu = LoggingFMU("a", log, 1, 1)
+    lib = load_library()
+    Y = np.zeros(2)
+    rows, times = np.full((3, 2), 7.0), np.full(3, 7.0)
+    vr, src, buf = (ctypes.c_uint * 1)(0), (ctypes.c_size_t * 1)(5 if fault == "source outside Y" else 1), \
+        (ctypes.c_double * 1)()
+    comp = (cl._Component * 1)()
+    c = comp[0]
+    c.c = 1
+    c.doStep = None if fault == "no doStep" else ctypes.cast(fmu._c_step, ctypes.c_void_p).value
+    c.setReal = ctypes.cast(fmu._c_set, ctypes.c_void_p).value
+    c.getReal = ctypes.cast(fmu._c_get, ctypes.c_void_p).value
+    c.in_vr, c.in_src, c.in_buf, c.n_in = vr, src, buf, 1
+    c.out_vr, c.n_out, c.out_at = vr, 1, 0
+    dp = ctypes.POINTER(ctypes.c_double)
+    system = cl._System(comp, 1, 0, 0.0, 0.0 if fault == "H = 0" else 0.1, Y.ctypes.data_as(dp), 2,
+                        rows.ctypes.data_as(dp), times.ctypes.data_as(dp), 3, 1)
+    progress = cl._Progress(4 if fault == "k_to before k" else 0, 1, 0, 0, 0)
+    k_to = 10 if fault == "too few rows" else 2
+    assert lib.cl_run(ctypes.byref(system), ctypes.byref(progress), k_to) == -1
+    assert log == [] and np.all(rows == 7.0) and np.all(times == 7.0) and np.all(Y == 0.0)
+    assert progress.status == -1 and progress.failed_comp == -1
+    # the same system without the fault runs
+    if fault in ("H = 0", "too few rows", "k_to before k"):
+        system.H, progress.k = 0.1, 0
+        assert lib.cl_run(ctypes.byref(system), ctypes.byref(progress), 2) == 0
+        assert [e[1] for e in log] == ["set", "step", "get"] * 2 and progress.r == 3

@@ -8,6 +8,10 @@ the master in this order: ``instantiate(t0, inputs, outputs)`` (into initializat
 ``get_outputs(out)``, and ``close()``. railfmu.cosim.components has the FMU one (over the instance
 layer) and a measured track profile.
 
+The steps run in one of two loops (Master's ``loop``): the Python loop here, the reference path
+for any component, or the compiled loop (railfmu.cosim.compiled) for FMI 2.0 FMUs, which makes
+the same FMI calls in the same order and so gives bit-identical results.
+
 Timing (the FMUs' convention): inputs set before ``doStep(t, H)`` are values at t; outputs after
 it are values at t + H. Gauss-Seidel steps the components in their order, each with the newest
 outputs of those before it; Jacobi steps all with the outputs of time t.
@@ -223,7 +227,8 @@ class Master:
             compiled = self._compiled_loop(t0, Y, rows, times, record_every)
             self.loop_used = "python" if compiled is None else "compiled"
             if compiled is None:
-                r = self._run_python(inputs, t0, n_steps, record_every, Y, rows, times, step_finished)
+                r = self._run_python(inputs, t0=t0, n_steps=n_steps, record_every=record_every, Y=Y, rows=rows,
+                                     times=times, step_finished=step_finished)
             else:
                 r = self._run_compiled(compiled, t0, n_steps, step_finished)
         finally:
@@ -242,7 +247,7 @@ class Master:
             out[name] = a
         return out
 
-    def _run_python(self, inputs: list, t0: float, n_steps: int, record_every: int, Y: np.ndarray,
+    def _run_python(self, inputs: list, *, t0: float, n_steps: int, record_every: int, Y: np.ndarray,
                     rows: np.ndarray, times: np.ndarray, step_finished: Callable[[float], None] | None) -> int:
         """The steps in Python, the reference path (any component); returns the rows filled."""
         H = self.H
