@@ -305,11 +305,13 @@ def test_the_same_calls_in_the_same_order_and_the_same_stop(method, statuses):
         logs[loop] = log = []
         comps, conns = logging_system(log, statuses)
         with pytest.warns(UserWarning, match="d is coupled to nothing"):
-            m = Master(comps, conns, H=0.25, method=method, loop=loop,
+            # H and t0 not binary fractions: a step start carried over (t + H each step) would
+            # differ from t0 + k H in the last bits, which the calls' log shows
+            m = Master(comps, conns, H=0.1, method=method, loop=loop,
                        record={"a": ["y0", "y1"], "b": ["y0"], "c": ["y0"]})
         assert m.loop == loop
         try:
-            results[loop] = m.run(2.0, record_every=2, t0=1.0)
+            results[loop] = m.run(2.0, record_every=2, t0=0.3)
             errors[loop] = None
         except SimulationError as e:
             errors[loop] = (str(e), e.status, e.time)

@@ -183,4 +183,19 @@ MUTANTS = [
             ("python/railfmu/core/stream.py", "yield rows.take()                    # a copy",
              "held.append(rows.take())\n                    yield held[-1]  # a copy")],
            ["tests/test_streaming.py::test_streaming_memory_does_not_grow_with_duration"]),
+    # ---- the compiled co-simulation loop ----
+    mutant("compiled-loop-time-carried", "co-simulation", "the compiled loop's step start carried from the instance's time",
+           [("fmu_src/cosim/cosim_loop.c", "const double t = s->t0 + (double)k * s->H; /* the Python loop's t0 + k * H */",
+             "const double t = k == 0 ? s->t0 : s->comp[0].time;")],
+           ["tests/test_compiled_loop.py::test_the_same_calls_in_the_same_order_and_the_same_stop"]),
+    mutant("compiled-jacobi-reads-reversed", "co-simulation", "Jacobi's outputs read in reverse component order",
+           [("fmu_src/cosim/cosim_loop.c", """            for (i = 0; i < s->n_comp; i++)
+                if ((st = get_outputs(&s->comp[i], s->Y)) > fmi2Warning)""",
+             """            for (i = s->n_comp; i-- > 0;)
+                if ((st = get_outputs(&s->comp[i], s->Y)) > fmi2Warning)""")],
+           ["tests/test_compiled_loop.py::test_the_same_calls_in_the_same_order_and_the_same_stop"]),
+    mutant("compiled-records-a-step-early", "co-simulation", "the compiled loop records after steps k with k % n == 0",
+           [("fmu_src/cosim/cosim_loop.c", "if ((unsigned long long)(k + 1) % s->record_every == 0) {",
+             "if ((unsigned long long)k % s->record_every == 0) {")],
+           ["tests/test_compiled_loop.py::test_compiled_loop_records_bit_identical_results"]),
 ]
