@@ -278,7 +278,10 @@ class Master:
                        record_every: int) -> CompiledLoop | None:
         """The compiled loop over the instantiated components, when `loop` allows it and every
         component is an FMI 2.0 FMU; None for the Python path (loop "compiled" raises instead)."""
-        if self.loop == "python" or unavailable_reason(self.method) is not None:
+        if self.loop == "python":
+            return None
+        if unavailable_reason(self.method) is not None:
+            check_loop(self.loop, self.method)          # "compiled" raises (the library went away)
             return None
         instances = [fmi2_instance(c) for c in self.components.values()]
         if any(inst is None for inst in instances):
