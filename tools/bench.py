@@ -464,7 +464,7 @@ def main(argv: list[str] | None = None) -> int:
     info = machine()
     if a.only == "master_loops":
         res = json.loads(a.json.read_text()) if a.json.exists() else dict(machine=info)
-        res["master_loops"] = master_loops(1 if a.quick else 3, (1, 4) if a.quick else (1, 4, 16))
+        res["master_loops"] = master_loops(1 if a.quick else 5, (1, 4) if a.quick else (1, 4, 16))
         res["master_loops"]["machine"] = info
         a.json.parent.mkdir(parents=True, exist_ok=True)
         a.json.write_text(json.dumps(res, indent=2))
@@ -482,7 +482,7 @@ def main(argv: list[str] | None = None) -> int:
     res["sweep"] = paper_sweep(duration)
     res["coupling"] = coupling(1 if a.quick else 2, (1, 2, 4) if a.quick else (1, 2, 4, 8, 16))
     res["libcosim_ssp"] = libcosim_ssp(1 if a.quick else 5)
-    res["master_loops"] = master_loops(1 if a.quick else 3, (1, 4) if a.quick else (1, 4, 16))
+    res["master_loops"] = master_loops(1 if a.quick else 5, (1, 4) if a.quick else (1, 4, 16))
     res["machine"]["load_average_end"] = list(os.getloadavg())
     res["bench_wall_s"] = time.perf_counter() - t0
     a.json.parent.mkdir(parents=True, exist_ok=True)
