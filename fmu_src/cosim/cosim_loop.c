@@ -132,3 +132,13 @@ CL_EXPORT int cl_run(const cl_system *s, cl_progress *p, long long k_to)
     p->k = k_to;
     return fmi2OK;
 }
+
+CL_EXPORT size_t cl_struct_size(int which)
+{
+    switch (which) {
+    case 0: return sizeof(cl_component);
+    case 1: return sizeof(cl_system);
+    case 2: return sizeof(cl_progress);
+    default: return 0;
+    }
+}

@@ -69,4 +69,8 @@ typedef struct {
 #define CL_BAD_ARGUMENTS (-1)
 int cl_run(const cl_system *s, cl_progress *p, long long k_to);
 
+/* sizeof cl_component, cl_system, cl_progress for which = 0, 1, 2 (else 0): a caller that
+ * mirrors these structs (railfmu.cosim.compiled) checks its layout against the build's. */
+size_t cl_struct_size(int which);
+
 #endif

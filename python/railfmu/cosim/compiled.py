@@ -66,11 +66,19 @@ def _load(path: str, mtime: float) -> ctypes.CDLL:
     lib = ctypes.CDLL(path)
     lib.cl_run.argtypes = [ctypes.POINTER(_System), ctypes.POINTER(_Progress), ctypes.c_longlong]
     lib.cl_run.restype = ctypes.c_int
+    lib.cl_struct_size.argtypes = [ctypes.c_int]
+    lib.cl_struct_size.restype = ctypes.c_size_t
+    for which, struct in enumerate((_Component, _System, _Progress)):
+        if lib.cl_struct_size(which) != ctypes.sizeof(struct):
+            raise RuntimeError(f"{path}: its {struct.__name__} is {lib.cl_struct_size(which)} bytes, railfmu's "
+                               f"{ctypes.sizeof(struct)}: the library and railfmu.cosim.compiled do not match "
+                               "(rebuild with `make fmus`)")
     return lib
 
 
 def load_library() -> ctypes.CDLL | None:
-    """The compiled loop's library, or None when it has not been built (or does not load)."""
+    """The compiled loop's library, or None when it has not been built (or does not load).
+    RuntimeError when it does not match this module's mirror of its structs."""
     p = library_path()
     try:
         return _load(str(p), p.stat().st_mtime)
