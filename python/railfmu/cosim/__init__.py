@@ -1,9 +1,8 @@
 """Co-simulation: trains of RailVehicle FMUs with the Bridge and Track FMUs, over fmpy.
 
 Layers: the fixed-step master and its validated connections (railfmu.cosim.master, with its
-compiled loop in railfmu.cosim.compiled), the
-components it steps (railfmu.cosim.components: an FMU instance, a measured track profile), the
-trains on a bridge and/or an irregular track (railfmu.cosim.trains: build_system, cosimulate) and
+compiled loop in railfmu.cosim.compiled), the components it steps (railfmu.cosim.components: an
+FMU instance, a measured track profile), the trains on a bridge and/or an irregular track (railfmu.cosim.trains: build_system, cosimulate) and
 the same systems written as SSP files (railfmu.cosim.ssp). This package re-exports the names of
 the first three, so that ``from railfmu.cosim import cosimulate, Master, Connection`` works.
 """
