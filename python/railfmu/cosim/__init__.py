@@ -4,7 +4,8 @@ Layers: the fixed-step master and its validated connections (railfmu.cosim.maste
 compiled loop in railfmu.cosim.compiled), the components it steps (railfmu.cosim.components: an
 FMU instance, a measured track profile), the trains on a bridge and/or an irregular track
 (railfmu.cosim.trains: build_system, cosimulate) and the same systems written as SSP files
-(railfmu.cosim.ssp). This package re-exports the names of the first three, so that ``from railfmu.cosim import cosimulate, Master, Connection`` works.
+(railfmu.cosim.ssp). This package re-exports the names of the first three, so that
+``from railfmu.cosim import cosimulate, Master, Connection`` works.
 """
 from .components import RAIL, FMUComponent, ProfileComponent
 from .master import Connection, CouplingError, CouplingWarning, Master, Variable, validate_connections
