@@ -382,7 +382,7 @@ def cpu_of(fn: Callable[[], object], repeat: int) -> float:
 
 def master_loops(repeat: int, sizes=(1, 4, 16)) -> dict:
     section(f"7. the co-simulation master's loops, {SPEED:g} km/h, H = 1 ms, until the last wheelset has left the "
-            "bridge: CPU ms per simulated second (the stepping only: less the setup of a one-step run)")
+            "bridge: CPU ms per simulated second (the stepping only: a full run less one of its first quarter)")
     import warnings
     import xml.etree.ElementTree as ET
     import zipfile
@@ -414,30 +414,34 @@ def master_loops(repeat: int, sizes=(1, 4, 16)) -> dict:
             row: dict = dict(duration_s=stop)
             results = {}
 
-            def setup(method: str = "gauss-seidel") -> None:
-                comps, conns, _ = build_system(n, SPEED / KMH, bridge=True)
-                Master(comps, conns, H=H, method=method, loop="compiled", record=record).run(H)
-            row["setup_ms"] = 1e3 * cpu_of(setup, repeat)          # instantiate, initialise, one step, free
+            # the stepping alone: a full run less a run of the first quarter, so that the setup
+            # (instantiation, loading, freeing; its cost scatters by milliseconds) cancels
+            short = round(stop / 4 / H) * H
             for method in ("gauss-seidel", "jacobi"):
                 for loop in ("python", "compiled"):
-                    def run(loop=loop, method=method):
+                    def run(duration: float, loop=loop, method=method):
                         comps, conns, _ = build_system(n, SPEED / KMH, bridge=True)
                         m = Master(comps, conns, H=H, method=method, loop=loop, record=record)
-                        results[loop, method] = m.run(stop)
-                    total = cpu_of(run, repeat)
+                        results[loop, method] = m.run(duration)
+                    head = cpu_of(lambda: run(short), repeat)
+                    total = cpu_of(lambda: run(stop), repeat)
                     row[f"{loop}_{method}_ms_per_s"] = 1e3 * total / stop
-                    row[f"{loop}_{method}_stepping_ms_per_s"] = (1e3 * total - row["setup_ms"]) / stop
+                    row[f"{loop}_{method}_stepping_ms_per_s"] = 1e3 * (total - head) / (stop - short)
+                    if loop == "compiled" and method == "gauss-seidel":   # what is left of the full run
+                        row["setup_ms"] = 1e3 * (total - (total - head) / (stop - short) * stop)
                 same = all(results["python", method][k].tobytes() == results["compiled", method][k].tobytes()
                            for k in record)
                 row[f"bit_identical_{method}"] = same
             if CosimExecution is not None:
                 def libcosim():
+                    # the same span as ours: the first quarter untimed (its initialisation in it)
                     ex = CosimExecution.from_ssp_file(str(ssp))
+                    ex.simulate_until(int(round(short * 1e9)))
                     t0 = time.process_time()
                     ex.simulate_until(int(round(stop * 1e9)))
                     return time.process_time() - t0
                 libcosim()
-                row["libcosim_jacobi_ms_per_s"] = 1e3 * min(libcosim() for _ in range(repeat)) / stop
+                row["libcosim_jacobi_ms_per_s"] = 1e3 * min(libcosim() for _ in range(repeat)) / (stop - short)
             out[n] = row
             lc = row.get("libcosim_jacobi_ms_per_s", float("nan"))
             st = {k: row[f"{k}_stepping_ms_per_s"] for k in ("python_gauss-seidel", "python_jacobi",
