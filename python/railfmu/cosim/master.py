@@ -8,6 +8,10 @@ the master in this order: ``instantiate(t0, inputs, outputs)`` (into initializat
 ``get_outputs(out)``, and ``close()``. railfmu.cosim.components has the FMU one (over the instance
 layer) and a measured track profile.
 
+The steps run in one of two loops (Master's ``loop``): the Python loop here, the reference path
+for any component, or the compiled loop (railfmu.cosim.compiled) for FMI 2.0 FMUs, which makes
+the same FMI calls in the same order and so gives bit-identical results.
+
 Timing (the FMUs' convention): inputs set before ``doStep(t, H)`` are values at t; outputs after
 it are values at t + H. Gauss-Seidel steps the components in their order, each with the newest
 outputs of those before it; Jacobi steps all with the outputs of time t.
@@ -20,7 +24,9 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
+from ..core.errors import ParameterError
 from ..core.validation import close_matches, one_of, positive, positive_int
+from .compiled import CompiledLoop, check_loop, fmi2_instance, load_library, unavailable_reason
 from .schemes import STRONG_INTERFACE, StrongCoupling
 
 
@@ -124,15 +130,27 @@ class Master:
     H: communication step, s. method: "gauss-seidel", "jacobi" or "strong" (each step iterated
     with rollback and interpolated inputs, railfmu.cosim.schemes; its options `strong`, its cost
     afterwards in ``strong.stats``). record: per instance, the outputs to record (default: every
-    output that is connected, plus none else)."""
+    output that is connected, plus none else). loop: which loop takes the steps: "python" (the
+    reference path, any component, every method), "compiled" (railfmu.cosim.compiled: FMI 2.0
+    FMUs only, Gauss-Seidel and Jacobi, bit-identical results) or "auto" (the compiled one
+    whenever it can run the system)."""
 
     METHODS = ("gauss-seidel", "jacobi", "strong")
+    #: "auto": the compiled loop when it can run the system (every component an FMI 2.0 FMU, a
+    #: method it runs, the library built), else the Python loop, the reference path
+    LOOPS = ("auto", "compiled", "python")
+    #: steps per call of the compiled loop (between them Python sees signals such as Ctrl-C)
+    COMPILED_CHUNK = 1000
 
     def __init__(self, components: Sequence, connections: Sequence[Connection], H: float = 1e-3,
                  method: str = "gauss-seidel", record: Mapping[str, Sequence[str]] | None = None,
-                 strong: StrongCoupling | None = None):
+                 strong: StrongCoupling | None = None, loop: str = "auto"):
         positive("H", H, "s")
         one_of("method", method, self.METHODS)
+        one_of("loop", loop, self.LOOPS)
+        check_loop(loop, method)
+        self.loop = loop
+        self.loop_used: str | None = None
         names = [c.name for c in components]
         dup = {n for n in names if names.count(n) > 1}
         if dup:
@@ -192,12 +210,14 @@ class Master:
             step_finished: Callable[[float], None] | None = None) -> dict[str, np.ndarray]:
         """Run from t0 for `duration` s (a whole number of steps H, rounded to the nearest).
         Returns, per instance, a structured array with 'time' (s) and its recorded outputs,
-        sampled every `record_every` steps (t0 included). Raises SimulationError, naming the
-        instance and with its own log lines, when a component fails."""
+        sampled every `record_every` steps (t0 included). step_finished(t), if given, is called
+        after each step with its end time t (s). Raises SimulationError, naming the instance and
+        with its own log lines, when a component fails. ``loop_used`` says afterwards which loop
+        ran the steps ("compiled" or "python")."""
         positive("duration", duration, "s")
         positive_int("record_every", record_every)
         n_steps = max(1, int(round(duration / self.H)))
-        H, comps = self.H, self.components
+        comps = self.components
         Y = np.zeros(self._ny)
         rows = np.empty((n_steps // record_every + 1, self._ny))
         times = np.empty(rows.shape[0])
@@ -212,32 +232,17 @@ class Master:
                 c.exit_init()
                 c.get_outputs(Y[sl])
             times[0], rows[0] = t0, Y
-            r = 1
-            gauss_seidel, strong = self.method == "gauss-seidel", self.strong
+            strong = self.strong
             if strong is not None:
                 strong.start([(c, idx, sl, np.array([self._inputs[name].index(n) for n in c.interpolated], dtype=np.intp))
                               for (c, idx, sl), name in zip(inputs, comps)], Y)
-            for k in range(n_steps):
-                t = t0 + k * H
-                if strong is not None:
-                    strong.step(Y, t, H)
-                elif gauss_seidel:
-                    for c, idx, sl in inputs:
-                        c.set_inputs(Y[idx])
-                        c.do_step(t, H)
-                        c.get_outputs(Y[sl])
-                else:
-                    for c, idx, _ in inputs:
-                        c.set_inputs(Y[idx])
-                    for c, _, _ in inputs:
-                        c.do_step(t, H)
-                    for c, _, sl in inputs:
-                        c.get_outputs(Y[sl])
-                if (k + 1) % record_every == 0:
-                    times[r], rows[r] = t0 + (k + 1) * H, Y
-                    r += 1
-                if step_finished is not None:
-                    step_finished(t + H)
+            compiled = None if strong is not None else self._compiled_loop(t0, Y, rows, times, record_every)
+            self.loop_used = "python" if compiled is None else "compiled"
+            if compiled is None:
+                r = self._run_python(inputs, t0=t0, n_steps=n_steps, record_every=record_every, Y=Y, rows=rows,
+                                     times=times, step_finished=step_finished)
+            else:
+                r = self._run_compiled(compiled, t0, n_steps, step_finished)
         finally:
             for c in comps.values():
                 c.close()
@@ -253,3 +258,66 @@ class Master:
                 a[n] = rows[:, sl.start + self._outputs[name].index(n)]
             out[name] = a
         return out
+
+    def _run_python(self, inputs: list, *, t0: float, n_steps: int, record_every: int, Y: np.ndarray,
+                    rows: np.ndarray, times: np.ndarray, step_finished: Callable[[float], None] | None) -> int:
+        """The steps in Python, the reference path (any component, every method; strong coupling
+        started by the caller); returns the rows filled."""
+        H = self.H
+        r = 1
+        gauss_seidel, strong = self.method == "gauss-seidel", self.strong
+        for k in range(n_steps):
+            t = t0 + k * H
+            if strong is not None:
+                strong.step(Y, t, H)
+            elif gauss_seidel:
+                for c, idx, sl in inputs:
+                    c.set_inputs(Y[idx])
+                    c.do_step(t, H)
+                    c.get_outputs(Y[sl])
+            else:
+                for c, idx, _ in inputs:
+                    c.set_inputs(Y[idx])
+                for c, _, _ in inputs:
+                    c.do_step(t, H)
+                for c, _, sl in inputs:
+                    c.get_outputs(Y[sl])
+            if (k + 1) % record_every == 0:
+                times[r], rows[r] = t0 + (k + 1) * H, Y
+                r += 1
+            if step_finished is not None:
+                step_finished(t + H)
+        return r
+
+    def _compiled_loop(self, t0: float, Y: np.ndarray, rows: np.ndarray, times: np.ndarray,
+                       record_every: int) -> CompiledLoop | None:
+        """The compiled loop over the instantiated components, when `loop` allows it and every
+        component is an FMI 2.0 FMU; None for the Python path (loop "compiled" raises instead)."""
+        if self.loop == "python":
+            return None
+        if unavailable_reason(self.method) is not None:
+            check_loop(self.loop, self.method)          # "compiled" raises (the library went away)
+            return None
+        instances = [fmi2_instance(c) for c in self.components.values()]
+        if any(inst is None for inst in instances):
+            if self.loop == "compiled":
+                names = [n for n, inst in zip(self.components, instances) if inst is None]
+                raise ParameterError(f"loop = 'compiled': {', '.join(names)} {'is' if len(names) == 1 else 'are'} "
+                                     "not an FMI 2.0 FMU (use loop = 'auto' or 'python')", "loop")
+            return None
+        names = list(self.components)
+        return CompiledLoop(load_library(), instances, [self._inputs[n] for n in names],
+                            [self._in_idx[n] for n in names], [self._outputs[n] for n in names],
+                            [self._slices[n].start for n in names], jacobi=self.method == "jacobi",
+                            t0=t0, H=self.H, Y=Y, rows=rows, times=times, record_every=record_every)
+
+    def _run_compiled(self, loop: CompiledLoop, t0: float, n_steps: int,
+                      step_finished: Callable[[float], None] | None) -> int:
+        """The steps in the compiled loop, in chunks (so that Ctrl-C is seen between them), or
+        one at a time when step_finished is to be called after each; returns the rows filled."""
+        chunk = 1 if step_finished is not None else self.COMPILED_CHUNK
+        for k in range(0, n_steps, chunk):
+            loop.run(min(k + chunk, n_steps))
+            if step_finished is not None:
+                step_finished(t0 + k * self.H + self.H)
+        return loop.rows_filled
