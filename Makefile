@@ -36,9 +36,11 @@ LDFLAGS_DLL := -shared -static-libgcc -s -Wl,--no-insert-timestamp
 # the checkout's own package wins over any installed copy
 export PYTHONPATH := $(CURDIR)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
 
-COMMON_SRC := fmu_src/common/fmi2_cs.c
+# the version-neutral wrapper core and the FMI 2.0 layer (the FMI 3.0 layer: FMI3_SRC below)
+CORE_SRC   := fmu_src/common/fmu_core.c
+COMMON_SRC := $(CORE_SRC) fmu_src/common/fmi2_cs.c
 MODEL_DOC  := docs/model.md
-COMMON_HDR := fmu_src/common/fmu_model.h fmu_src/common/fmu_vars.h fmu_src/common/portable_math.h
+COMMON_HDR := fmu_src/common/fmu_core.h fmu_src/common/fmu_model.h fmu_src/common/fmu_vars.h fmu_src/common/portable_math.h
 
 # ---- the FMUs: identifier, model description, model directory, model sources ----
 RailVehicle_MD  := modelDescription.xml

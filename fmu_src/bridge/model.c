@@ -51,13 +51,13 @@ static void log_span_events(fmu_instance *in, double t)
     for (int k = 0; k < N_LOADS; k++) {
         const int on = d->x_end[k] >= 0.0 && d->x_end[k] <= d->vert.L;
         if (events && on != d->on_span[k])
-            fmu_log(in, fmi2OK, FMU_LOG_EVENTS, "t = %.6f s: load %d %s the span (x = %.3f m)", t, k + 1,
+            fmu_log(in, FMU_OK, FMU_LOG_EVENTS, "t = %.6f s: load %d %s the span (x = %.3f m)", t, k + 1,
                     on ? "enters" : "leaves", d->x_end[k]);
         d->on_span[k] = on;
     }
 }
 
-fmi2Status model_initialize(fmu_instance *in)
+fmu_status model_initialize(fmu_instance *in)
 {
     ModelData *d = &in->s.d;
     double x[N_LOADS], Fz[N_LOADS], Fy[N_LOADS], f[BB_MAX_MODES];
@@ -66,10 +66,10 @@ fmi2Status model_initialize(fmu_instance *in)
     const int n = (int)val[VR_nModes];
     if (bb_init(&d->vert, val[VR_L], val[VR_EI_z], val[VR_m], val[VR_zeta], n) != 0 ||
         bb_init(&d->lat, val[VR_L], val[VR_EI_y], val[VR_m], val[VR_zeta], n) != 0) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR,
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR,
                 "no finite natural frequencies for L = %g, EI_z = %g, EI_y = %g, m = %g, zeta = %g, nModes = %d",
                 val[VR_L], val[VR_EI_z], val[VR_EI_y], val[VR_m], val[VR_zeta], n);
-        return fmi2Error;
+        return FMU_ERROR;
     }
     d->v = val[VR_v];
     read_loads(val, x, Fz, Fy);
@@ -83,24 +83,24 @@ fmi2Status model_initialize(fmu_instance *in)
     memcpy(d->Fy_now, Fy, sizeof Fy);
     for (int k = 0; k < N_LOADS; k++) d->on_span[k] = x[k] >= 0.0 && x[k] <= d->vert.L;
     if (!bb_bounded(&d->vert, d->v) || !bb_bounded(&d->lat, d->v)) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "the initial accelerations are not finite (L = %g, m = %g)", val[VR_L],
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "the initial accelerations are not finite (L = %g, m = %g)", val[VR_L],
                 val[VR_m]);
-        return fmi2Error;
+        return FMU_ERROR;
     }
     update_outputs(in);
-    return fmi2OK;
+    return FMU_OK;
 }
 
-fmi2Status model_tunables_changed(fmu_instance *in)
+fmu_status model_tunables_changed(fmu_instance *in)
 {
     ModelData *d = &in->s.d;
     if (!bb_bounded(&d->vert, in->s.val[VR_v]) || !bb_bounded(&d->lat, in->s.val[VR_v])) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "v = %g makes the rates under the loads non-finite", in->s.val[VR_v]);
-        return fmi2Error;
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "v = %g makes the rates under the loads non-finite", in->s.val[VR_v]);
+        return FMU_ERROR;
     }
     d->v = in->s.val[VR_v];
     update_outputs(in); /* the rates under the loads depend on v */
-    return fmi2OK;
+    return FMU_OK;
 }
 
 /* No output to refresh: the rail under the loads and the midspan response come from the modal
@@ -113,7 +113,7 @@ void model_inputs_changed(fmu_instance *in)
     read_loads(in->s.val, x, in->s.d.Fz_now, in->s.d.Fy_now);
 }
 
-fmi2Status model_do_step(fmu_instance *in, double H)
+fmu_status model_do_step(fmu_instance *in, double H)
 {
     ModelData *d = &in->s.d;
     /* the step is taken on copies of the beams and committed only if the new state (hence every
@@ -144,10 +144,10 @@ fmi2Status model_do_step(fmu_instance *in, double H)
     bb_modal_forcing(&lat, N_LOADS, x_end, Fy_end, f1);
     bb_step(&lat, f0, f1);
     if (!bb_bounded(&vert, d->v) || !bb_bounded(&lat, d->v)) {
-        fmu_log(in, fmi2Discard, FMU_LOG_ERROR,
+        fmu_log(in, FMU_DISCARD, FMU_LOG_ERROR,
                 "fmi2DoStep: the modal state became non-finite at t = %.9g s (H = %g s); state kept at the last "
                 "successful time %.9g s", in->s.time + H, H, in->s.time);
-        return fmi2Discard;
+        return FMU_DISCARD;
     }
     memcpy(&d->vert, &vert, sizeof vert);
     memcpy(&d->lat, &lat, sizeof lat);
@@ -157,12 +157,12 @@ fmi2Status model_do_step(fmu_instance *in, double H)
     in->s.time += H;
     log_span_events(in, in->s.time);
     update_outputs(in);
-    return fmi2OK;
+    return FMU_OK;
 }
 
 /* The forces are interpolated; the positions are not: over a step the loads move at the speed v,
  * a parameter, exactly (a derivative of a position would say the same, or contradict v). */
-const char *model_input_derivative_refusal(fmi2ValueReference vr)
+const char *model_input_derivative_refusal(fmu_vr vr)
 {
     for (int k = 1; k <= N_LOADS; k++)
         if ((int)vr == VR_load_x(k)) return "the loads move at the parameter v over a step (set v, not a derivative of the position)";
@@ -174,7 +174,7 @@ const char *model_input_derivative_refusal(fmi2ValueReference vr)
  * derivative (bb_moving_point_jerk); at midspan the deflection rates and the accelerations'
  * rates. The third derivatives take the forcing's rate from the forces at this instant, their
  * input derivatives and the loads' motion at v. */
-int model_output_derivatives(fmu_instance *in, const fmi2ValueReference vr[], size_t nvr, double value[])
+int model_output_derivatives(fmu_instance *in, const fmu_vr vr[], size_t nvr, double value[])
 {
     const ModelData *d = &in->s.d;
     const double *val = in->s.val;

@@ -215,7 +215,7 @@ def bridge_md() -> str:
                   "over the step",
                   "The interface of the Bridge FMU (fmu_src/bridge). Defaults: a 25 m single-track high-speed span,\n"
                   "     first vertical frequency 3.61 Hz (see BRIDGE_DEFAULTS in the script for how they were chosen).",
-                  ["fmi2_cs.c", "model.c", "bridge_beam.c"],
+                  ["fmu_core.c", "fmi2_cs.c", "model.c", "bridge_beam.c"],
                   ["s", "m", "m/s", "m/s2", "N", "N.m2", "kg/m", "1"],
                   ["Time", "Length", "Velocity", "Acceleration", "Force", "BendingStiffness", "MassPerLength", "Factor"],
                   5.0)
@@ -301,7 +301,7 @@ def track_md() -> str:
                   "as a reproducible sum of harmonics, seen by the four wheelsets of one vehicle",
                   "The interface of the Track FMU (fmu_src/track): spectra and coefficients in docs/model.md, wavelengths\n"
                   "     3-150 m by default (EN 13848-1 ranges D1-D3).",
-                  ["fmi2_cs.c", "model.c", "track_irreg.c"],
+                  ["fmu_core.c", "fmi2_cs.c", "model.c", "track_irreg.c"],
                   ["s", "m", "m/s", "m/s2", "rad", "1"],
                   ["Time", "Length", "Velocity", "Acceleration", "Angle"],
                   10.0)

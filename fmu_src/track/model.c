@@ -73,38 +73,38 @@ static void store_outputs(fmu_instance *in, const double out[N_OUT])
     val[VR_time] = in->s.time;
 }
 
-fmi2Status model_initialize(fmu_instance *in)
+fmu_status model_initialize(fmu_instance *in)
 {
     ModelData *d = &in->s.d;
     const double *val = in->s.val;
     double out[N_OUT];
     memset(d, 0, sizeof *d);
     if (!(val[VR_lambdaMax] > val[VR_lambdaMin])) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "lambdaMax = %g must be greater than lambdaMin = %g", val[VR_lambdaMax],
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "lambdaMax = %g must be greater than lambdaMin = %g", val[VR_lambdaMax],
                 val[VR_lambdaMin]);
-        return fmi2Error;
+        return FMU_ERROR;
     }
     if (ti_init(&d->prof, (int)val[VR_spectrum], (uint64_t)val[VR_seed], val[VR_lambdaMin], val[VR_lambdaMax],
                 (int)val[VR_nHarmonics], val[VR_b], (int)val[VR_samplesPerLambda]) != 0) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR,
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR,
                 "no finite realisation for spectrum = %g, lambdaMin = %g, lambdaMax = %g, nHarmonics = %g, b = %g, "
                 "samplesPerLambda = %g", val[VR_spectrum], val[VR_lambdaMin], val[VR_lambdaMax], val[VR_nHarmonics],
                 val[VR_b], val[VR_samplesPerLambda]);
-        return fmi2Error;
+        return FMU_ERROR;
     }
     d->v = val[VR_v];
     for (int j = 1; j <= TRACK_NW; j++) d->x_end[j - 1] = val[VR_wheelset_x(j)];
     base_at(val, in->s.input_der, 0.0, d->base);
     if (!compute_outputs(d, d->base, d->x_end, out)) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "the rail motion at t = %g s is not finite (base inputs too large)",
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "the rail motion at t = %g s is not finite (base inputs too large)",
                 in->s.time);
-        return fmi2Error;
+        return FMU_ERROR;
     }
     store_outputs(in, out);
-    return fmi2OK;
+    return FMU_OK;
 }
 
-fmi2Status model_tunables_changed(fmu_instance *in)
+fmu_status model_tunables_changed(fmu_instance *in)
 {
     ModelData *d = &in->s.d;
     double out[N_OUT];
@@ -112,11 +112,11 @@ fmi2Status model_tunables_changed(fmu_instance *in)
     d->v = in->s.val[VR_v];
     if (!compute_outputs(d, d->base, d->x_end, out)) {
         d->v = v;
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "v = %g makes the rail rates non-finite", in->s.val[VR_v]);
-        return fmi2Error;
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "v = %g makes the rail rates non-finite", in->s.val[VR_v]);
+        return FMU_ERROR;
     }
     store_outputs(in, out);
-    return fmi2OK;
+    return FMU_OK;
 }
 
 /* rail = base + irregularity: the base inputs pass through at once; the positions are read at the
@@ -131,7 +131,7 @@ void model_inputs_changed(fmu_instance *in)
     }
 }
 
-fmi2Status model_do_step(fmu_instance *in, double H)
+fmu_status model_do_step(fmu_instance *in, double H)
 {
     ModelData *d = &in->s.d;
     double x_end[TRACK_NW], out[N_OUT], base[TRACK_NW][5];
@@ -140,21 +140,21 @@ fmi2Status model_do_step(fmu_instance *in, double H)
     /* committed only if every position and output is finite: on a discard nothing changes (the
      * cache in d->prof holds pure functions of the grid index, whatever it was asked) */
     if (!isfinite(x_end[0] + x_end[1] + x_end[2] + x_end[3]) || !compute_outputs(d, base, x_end, out)) {
-        fmu_log(in, fmi2Discard, FMU_LOG_ERROR,
+        fmu_log(in, FMU_DISCARD, FMU_LOG_ERROR,
                 "fmi2DoStep: the rail motion at t = %.9g s (H = %g s, wheelset[1].x = %g m) is not finite; state "
                 "kept at the last successful time %.9g s", in->s.time + H, H, in->s.val[VR_wheelset_x(1)], in->s.time);
-        return fmi2Discard;
+        return FMU_DISCARD;
     }
     memcpy(d->x_end, x_end, sizeof x_end);
     memcpy(d->base, base, sizeof base);
     in->s.time += H;
     store_outputs(in, out);
-    return fmi2OK;
+    return FMU_OK;
 }
 
 /* The base inputs are interpolated; the positions are not: over a step the wheelsets move at the
  * speed v, a parameter, exactly. */
-const char *model_input_derivative_refusal(fmi2ValueReference vr)
+const char *model_input_derivative_refusal(fmu_vr vr)
 {
     for (int j = 1; j <= TRACK_NW; j++)
         if ((int)vr == VR_wheelset_x(j))
@@ -165,7 +165,7 @@ const char *model_input_derivative_refusal(fmi2ValueReference vr)
 /* Time derivatives of every output along the wheelsets moving at v: base' + v r' and
  * base' + v^2 r'' for positions and rates, base.az' + v^3 r^(3) (the level), v times the
  * cross-level's slope. */
-int model_output_derivatives(fmu_instance *in, const fmi2ValueReference vr[], size_t nvr, double value[])
+int model_output_derivatives(fmu_instance *in, const fmu_vr vr[], size_t nvr, double value[])
 {
     ModelData *d = &in->s.d;
     const double v = d->v;

@@ -7,6 +7,7 @@
   author="railfmu developers" version="0.1.0" license="MIT" generationTool="railfmu" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Track" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false">
     <SourceFiles>
+      <File name="fmu_core.c"/>
       <File name="fmi2_cs.c"/>
       <File name="model.c"/>
       <File name="track_irreg.c"/>

@@ -102,7 +102,7 @@ static void update_outputs(fmu_instance *in)
     val[VR_time] = in->s.time;
 }
 
-fmi2Status model_initialize(fmu_instance *in)
+fmu_status model_initialize(fmu_instance *in)
 {
     ModelData *d = &in->s.d;
     double q0[RV_NDOF], qd0[RV_NDOF];
@@ -116,32 +116,32 @@ fmi2Status model_initialize(fmu_instance *in)
     const int ndep = rv_force_dependencies(&d->m, dep);
     if (nm_init(&d->s, RV_NDOF, RV_NF, d->m.Bdiag, d->m.C, d->m.K, dep, ndep) != 0 ||
         nm_set_step(&d->s, in->s.val[VR_h]) != 0) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "effective stiffness is not positive definite for h = %g", in->s.val[VR_h]);
-        return fmi2Error;
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "effective stiffness is not positive definite for h = %g", in->s.val[VR_h]);
+        return FMU_ERROR;
     }
-    fmu_log(in, fmi2OK, FMU_LOG_ALL, "stepper: %s", d->s.kernel ? "the kernel generated for the matrices' sparsity pattern"
+    fmu_log(in, FMU_OK, FMU_LOG_ALL, "stepper: %s", d->s.kernel ? "the kernel generated for the matrices' sparsity pattern"
             : "generic sparse loops (the matrices do not fit the generated kernel's pattern; same results, slower)");
     for (int i = 0; i < RV_NDOF; i++) {
         q0[i] = in->s.val[VR_q_start(i + 1)];
         qd0[i] = in->s.val[VR_qd_start(i + 1)];
     }
     if (nm_start(&d->s, q0, qd0, rail_load(d), force, d) != 0) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "initial accelerations are not finite");
-        return fmi2Error;
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "initial accelerations are not finite");
+        return FMU_ERROR;
     }
     for (int j = 0; j < RV_NW; j++) d->in_contact[j] = fabs(q0[2 * j] - d->rail[j].y) > d->p.d;
     update_outputs(in);
-    return fmi2OK;
+    return FMU_OK;
 }
 
-fmi2Status model_tunables_changed(fmu_instance *in)
+fmu_status model_tunables_changed(fmu_instance *in)
 {
     ModelData *d = &in->s.d;
     read_params(in->s.val, &d->p); /* fixed ones cannot have changed: the wrapper refuses them */
     d->eps = in->s.val[VR_epsilon];
     d->max_iterations = (int)in->s.val[VR_maxIterations];
     update_outputs(in);
-    return fmi2OK;
+    return FMU_OK;
 }
 
 /* The wheel-rail outputs (loads, flange and friction forces, railFy, railFz) are functions of
@@ -163,7 +163,7 @@ static const char *step_error(int rc)
     }
 }
 
-fmi2Status model_do_step(fmu_instance *in, double H)
+fmu_status model_do_step(fmu_instance *in, double H)
 {
     ModelData *d = &in->s.d;
     const double t0 = in->s.time;
@@ -172,8 +172,8 @@ fmi2Status model_do_step(fmu_instance *in, double H)
     double nsub = ceil(H / h * (1.0 - 1e-12));
     if (nsub < 1.0) nsub = 1.0;
     if (nsub > 1e9) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "communicationStepSize = %g needs more than 1e9 steps of h = %g", H, h);
-        return fmi2Error;
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "communicationStepSize = %g needs more than 1e9 steps of h = %g", H, h);
+        return FMU_ERROR;
     }
     const long n = (long)nsub;
     const double hs = H / (double)n;
@@ -182,8 +182,8 @@ fmi2Status model_do_step(fmu_instance *in, double H)
     const int form = hs < 0.5 * h ? NM_ACCELERATION : NM_DISPLACEMENT;
     if ((fabs(hs - d->s.h) > 1e-12 * hs || form != d->s.form) &&
         (form == NM_ACCELERATION ? nm_set_short_step(&d->s, hs) : nm_set_step(&d->s, hs)) != 0) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "effective stiffness is not positive definite for step %g", hs);
-        return fmi2Error;
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "effective stiffness is not positive definite for step %g", hs);
+        return FMU_ERROR;
     }
     /* inputs held over the step, or (with input derivatives) each sub-step solved with the rail
      * at its end, u(t) + u'(t) tau: Newmark's equilibrium is at t_n + h */
@@ -198,29 +198,29 @@ fmi2Status model_do_step(fmu_instance *in, double H)
             in->s.last_successful_time = in->s.time;
             if (der) read_inputs_at(d, in->s.val, der, (double)k * hs); /* the rail of the last good state */
             update_outputs(in);
-            fmu_log(in, fmi2Discard, FMU_LOG_ERROR,
+            fmu_log(in, FMU_DISCARD, FMU_LOG_ERROR,
                     "fmi2DoStep: %s at t = %.9g s (v = %g m/s, h = %g s, epsilon = %g N, maxIterations = %d); "
                     "state kept at the last successful time %.9g s",
                     step_error(rc), t0 + (double)(k + 1) * hs, d->p.v, hs, d->eps, d->max_iterations, in->s.time);
-            return fmi2Discard;
+            return FMU_DISCARD;
         }
         d->distance += d->p.v * hs;
         /* flags tracked whether or not events are logged: the state must not depend on logging */
         for (int j = 0; j < RV_NW; j++) {
             const int c = fabs(d->s.q[2 * j] - d->rail[j].y) > d->p.d;
             if (events && c != d->in_contact[j])
-                fmu_log(in, fmi2OK, FMU_LOG_EVENTS, "t = %.6f s: flange contact of wheelset %d %s", t0 + (double)(k + 1) * hs,
+                fmu_log(in, FMU_OK, FMU_LOG_EVENTS, "t = %.6f s: flange contact of wheelset %d %s", t0 + (double)(k + 1) * hs,
                         j + 1, c ? "begins" : "ends");
             d->in_contact[j] = c;
         }
     }
     in->s.time = t0 + H;
     update_outputs(in);
-    return fmi2OK;
+    return FMU_OK;
 }
 
 /* Every input is a rail quantity under a wheelset, interpolated over a step. */
-const char *model_input_derivative_refusal(fmi2ValueReference vr)
+const char *model_input_derivative_refusal(fmu_vr vr)
 {
     (void)vr;
     return NULL;
@@ -231,7 +231,7 @@ const char *model_input_derivative_refusal(fmi2ValueReference vr)
  * derivatives say. Not provided: qdd (Newmark's average acceleration carries no third
  * derivative), the Coulomb friction forces and railFy (their slip saturates at lambda and the
  * flange contact switches), meanIterations. */
-int model_output_derivatives(fmu_instance *in, const fmi2ValueReference vr[], size_t nvr, double value[])
+int model_output_derivatives(fmu_instance *in, const fmu_vr vr[], size_t nvr, double value[])
 {
     const ModelData *d = &in->s.d;
     double der[N_VARS];
@@ -286,8 +286,8 @@ int model_state_valid(const ModelData *d)
  * `val` holds one value per value reference (e.g. the start values with overrides). Fills B
  * (diagonal, 23), K, C, Kw, Cw (23 x 23 row-major) from the same code the FMU steps with.
  * Returns 0, or 1 + the value reference of a parameter that must be > 0 and is not. */
-FMI2_Export int railfmu_linear_system(const double *val, double *Bdiag, double *K, double *C, double *Kw, double *Cw);
-FMI2_Export int railfmu_linear_system(const double *val, double *Bdiag, double *K, double *C, double *Kw, double *Cw)
+FMU_EXPORT int railfmu_linear_system(const double *val, double *Bdiag, double *K, double *C, double *Kw, double *Cw);
+FMU_EXPORT int railfmu_linear_system(const double *val, double *Bdiag, double *K, double *C, double *Kw, double *Cw)
 {
     rv_params p;
     rv_model m;
@@ -302,5 +302,5 @@ FMI2_Export int railfmu_linear_system(const double *val, double *Bdiag, double *
     return 0;
 }
 
-FMI2_Export int railfmu_n_vars(void);
-FMI2_Export int railfmu_n_vars(void) { return N_VARS; }
+FMU_EXPORT int railfmu_n_vars(void);
+FMU_EXPORT int railfmu_n_vars(void) { return N_VARS; }
