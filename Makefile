@@ -117,6 +117,42 @@ $(2)/$(1)/$(1).dll: $$($(1)_SRC) $$($(1)_HDR) $(COMMON_SRC) $(COMMON_HDR) $(2)/g
 	$(WIN_CC) $$(CFLAGS_DLL) -I$(2)/gen/$(1) -I$$($(1)_DIR) -Ifmu_src/common -I$$(FMI_HEADERS) \
 	    $(LDFLAGS_DLL) -o $$@ $(COMMON_SRC) $$($(1)_SRC) -lm
 endef
+# ---- the FMI 3.0 FMUs (README.md, "FMI 3.0"): the same model sources and core with the FMI 3.0 layer, the
+# interface generated from the FMI 2.0 model description (fmu_src/tools/gen_fmi3.py). $(1) identifier, $(2) the
+# build dir (its gen/ holds model_vars.h and the kernel), $(3) extra CFLAGS, $(4) the win64 DLL or nothing
+FMI3_SRC := $(CORE_SRC) fmu_src/common/fmi3_cs.c
+GEN_FMI3 := fmu_src/tools/gen_fmi3.py
+define FMU3_template
+$(2)/fmi3/gen/$(1)/modelDescription.xml: $$($(1)_MD) $(GEN_FMI3) | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	$(PYTHON) $(GEN_FMI3) md $$($(1)_MD) $$@ $(1)
+$(2)/fmi3/gen/$(1)/buildDescription.xml: $$($(1)_MD) $(GEN_FMI3) | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	$(PYTHON) $(GEN_FMI3) build $$($(1)_MD) $$@ $(1)
+$(2)/fmi3/gen/$(1)/model_vars3.h: $$($(1)_MD) $(GEN_FMI3) | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	$(PYTHON) $(GEN_FMI3) header $$($(1)_MD) $$@ $(1)
+
+$(2)/fmi3/$(1)/$(1).so: $$($(1)_SRC) $$($(1)_HDR) $(FMI3_SRC) $(COMMON_HDR) $(2)/gen/$(1)/model_vars.h $$(call $(1)_GEN,$(2)) \
+    $(2)/fmi3/gen/$(1)/model_vars3.h $(2)/build-flags
+	@mkdir -p $$(@D)
+	$$(CC) $$(CFLAGS_FMU) $(3) -I$(2)/fmi3/gen/$(1) -I$(2)/gen/$(1) -I$$($(1)_DIR) -Ifmu_src/common -I$$(FMI_HEADERS) \
+	    -shared -o $$@ $(FMI3_SRC) $$($(1)_SRC) -lm
+
+$(2)/fmi3/$(1).fmu: $(2)/fmi3/$(1)/$(1).so $(4) $(2)/fmi3/gen/$(1)/modelDescription.xml $(2)/fmi3/gen/$(1)/buildDescription.xml \
+    $(2)/gen/$(1)/index.html fmu_src/tools/pack_fmu.py
+	$(PYTHON) fmu_src/tools/pack_fmu.py $$@ $(1) $(2)/fmi3/gen/$(1)/modelDescription.xml $(2)/fmi3/$(1)/$(1).so \
+	    --fmi3 $(if $(4),--win64=$(4)) --doc=$(2)/gen/$(1)/index.html --build-description=$(2)/fmi3/gen/$(1)/buildDescription.xml \
+	    $(FMI3_SRC) $(COMMON_HDR) $$($(1)_SRC) $$($(1)_HDR) $(2)/gen/$(1)/model_vars.h $(2)/fmi3/gen/$(1)/model_vars3.h \
+	    $$(call $(1)_GEN,$(2))
+endef
+define DLL3_template
+$(2)/fmi3/$(1)/$(1).dll: $$($(1)_SRC) $$($(1)_HDR) $(FMI3_SRC) $(COMMON_HDR) $(2)/gen/$(1)/model_vars.h $$(call $(1)_GEN,$(2)) \
+    $(2)/fmi3/gen/$(1)/model_vars3.h | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	$(WIN_CC) $$(CFLAGS_DLL) -I$(2)/fmi3/gen/$(1) -I$(2)/gen/$(1) -I$$($(1)_DIR) -Ifmu_src/common -I$$(FMI_HEADERS) \
+	    $(LDFLAGS_DLL) -o $$@ $(FMI3_SRC) $$($(1)_SRC) -lm
+endef
 # the vehicle's step kernel (fmu_src/tools/gen_kernel.c): newmark.c's sparse products unrolled for
 # the sparsity pattern of the vehicle's matrices; the tool itself builds newmark.c without it
 define KERNEL_template
@@ -131,12 +167,15 @@ $(eval $(call FLAGS_template,$(BUILD),))
 ifeq ($(WIN64),1)
 $(foreach f,$(FMUS),$(eval $(call FMU_template,$(f),$(BUILD),,$(BUILD)/$(f)/$(f).dll)))
 $(foreach f,$(FMUS),$(eval $(call DLL_template,$(f),$(BUILD))))
+$(foreach f,$(FMUS),$(eval $(call FMU3_template,$(f),$(BUILD),,$(BUILD)/fmi3/$(f)/$(f).dll)))
+$(foreach f,$(FMUS),$(eval $(call DLL3_template,$(f),$(BUILD))))
 else
 $(foreach f,$(FMUS),$(eval $(call FMU_template,$(f),$(BUILD),)))
+$(foreach f,$(FMUS),$(eval $(call FMU3_template,$(f),$(BUILD),)))
 endif
 $(eval $(call KERNEL_template,$(BUILD)))
 
-fmus: $(DEPS_STAMP) $(foreach f,$(FMUS),$(BUILD)/$(f).fmu)
+fmus: $(DEPS_STAMP) $(foreach f,$(FMUS),$(BUILD)/$(f).fmu $(BUILD)/fmi3/$(f).fmu)
 
 # the main job: the stability report with the paper's settings (160-300 km/h every 10 km/h, 180 s
 # each, plus the linear analysis and the continuations in speed; ~1-2 min on 2 cores); the sweep

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Pack an FMU:
     pack_fmu.py OUT.fmu MODEL_IDENTIFIER modelDescription.xml LIB.so [--win64=LIB.dll]
-                [--doc=index.html] SOURCE...
+                [--doc=index.html] [--fmi3 [--build-description=buildDescription.xml]] SOURCE...
 
-Writes modelDescription.xml, binaries/linux64/<id>.so (and binaries/win64/<id>.dll when given),
+Writes modelDescription.xml, binaries/linux64/<id>.so (and binaries/win64/<id>.dll when given;
+with --fmi3 the FMI 3.0 platform names x86_64-linux and x86_64-windows, and the build description
+as sources/buildDescription.xml),
 every SOURCE (C files and headers, flat) under sources/, so that an importer on another platform
 can build the FMU, and with --doc the page a tool shows as the FMU's documentation,
 documentation/index.html.
@@ -27,11 +29,17 @@ def add(z: zipfile.ZipFile, path: str, name: str) -> None:
 
 
 def main(out, ident, md, lib, *rest):
-    binaries = {"linux64": (lib, ".so")}
-    sources, doc = [], None
+    fmi3 = "--fmi3" in rest
+    linux, win = ("x86_64-linux", "x86_64-windows") if fmi3 else ("linux64", "win64")
+    binaries = {linux: (lib, ".so")}
+    sources, doc, build_description = [], None, None
     for arg in rest:
-        if arg.startswith("--win64="):
-            binaries["win64"] = (arg.split("=", 1)[1], ".dll")
+        if arg == "--fmi3":
+            continue
+        if arg.startswith("--build-description="):
+            build_description = arg.split("=", 1)[1]
+        elif arg.startswith("--win64="):
+            binaries[win] = (arg.split("=", 1)[1], ".dll")
         elif arg.startswith("--doc="):
             doc = arg.split("=", 1)[1]
         else:
@@ -50,6 +58,8 @@ def main(out, ident, md, lib, *rest):
                 sys.exit(f"two sources named {base}")
             names.add(base)
             add(z, s, f"sources/{base}")
+        if build_description:
+            add(z, build_description, "sources/buildDescription.xml")
     os.replace(tmp, out)
 
 
