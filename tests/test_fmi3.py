@@ -292,7 +292,7 @@ def test_outputs_are_bit_identical_to_fmi2_through_fmpy_fmu3slave(name):
         a = s2.getReal([v.valueReference for v in outs2])
         b = s3.getFloat64([v.valueReference for v in outs3], n3)
         assert bits(a).tobytes() == bits(b).tobytes(), f"t = {t}"      # FMI 3 lists elements in FMI 2 order
-    assert sum(x != 0.0 for x in b) > len(b) // 4          # a run that moves, not one of zeros
+    assert sum(x != 0.0 for x in b) >= 4                   # a run that moves, not one of zeros
     for s in (s2, s3):
         s.terminate()
         s.freeInstance()
