@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import atexit
+import copy
 import os
 import shutil
 import tempfile
@@ -24,18 +25,32 @@ WHEELSETS = range(1, N_WHEELSETS + 1)
 _extract_lock = threading.Lock()
 
 
-def fmu_path(name: str = "RailVehicle") -> Path:
-    """Path of a built FMU. ``RAILFMU_FMU_DIR`` overrides the directory (default ``build/``)."""
-    d = Path(os.environ.get("RAILFMU_FMU_DIR", REPO / "build"))
+#: the FMI versions the build has FMUs of, and where under the build directory they are
+FMI_VERSIONS = {"2.0": "", "3.0": "fmi3"}
+
+
+def fmi_version_key(version: int | float | str) -> str:
+    """'2.0' or '3.0' for an FMI version given as 2, 3, '2', '3.0', ... (ParameterError naming
+    fmi_version for any other)."""
+    key = {"2": "2.0", "3": "3.0"}.get(str(version).strip(), str(version).strip())
+    if isinstance(version, bool) or key not in FMI_VERSIONS:
+        raise ParameterError(f"fmi_version = {version!r}: use 2 or 3", "fmi_version")
+    return key
+
+
+def fmu_path(name: str = "RailVehicle", fmi_version: int | str = "2.0") -> Path:
+    """Path of a built FMU of the FMI version (2.0: build/<name>.fmu, 3.0: build/fmi3/<name>.fmu).
+    ``RAILFMU_FMU_DIR`` overrides the build directory (default ``build/``)."""
+    d = Path(os.environ.get("RAILFMU_FMU_DIR", REPO / "build")) / FMI_VERSIONS[fmi_version_key(fmi_version)]
     p = d / f"{name}.fmu"
     if not p.exists():
         raise FMUNotBuiltError(f"{p} does not exist; build it with `make fmus` in {REPO}")
     return p
 
 
-def resolve(fmu: Path | str | None) -> Path:
-    """`fmu` as a path; None is the vehicle FMU of the build (fmu_path())."""
-    return Path(fmu) if fmu is not None else fmu_path()
+def resolve(fmu: Path | str | None, fmi_version: int | str = "2.0") -> Path:
+    """`fmu` as a path; None is the vehicle FMU of the build of that FMI version (fmu_path())."""
+    return Path(fmu) if fmu is not None else fmu_path(fmi_version=fmi_version)
 
 
 @lru_cache(maxsize=None)
@@ -67,15 +82,48 @@ def read_interface(path: Path | str | None = None):
     return _interface(str(p.resolve()), p.stat().st_mtime)
 
 
+#: FMI 3 type names as the drivers know them (those of FMI 2)
+_TYPE2 = {"Float64": "Real", "Int32": "Integer"}
+
+
+@lru_cache(maxsize=None)
+def _scalars(path: str, mtime: float) -> tuple:
+    md = _interface(path, mtime)
+    if not md.fmiVersion.startswith("3"):
+        return tuple(md.modelVariables)
+    out = []
+    for v in md.modelVariables:
+        n = int(v.dimensions[0].start) if v.dimensions else 1
+        starts = str(v.start).split() if v.start is not None else None
+        for k in range(n):
+            e = copy.copy(v)
+            e.type = _TYPE2.get(v.type, v.type)
+            if v.dimensions:
+                e.name, e.valueReference, e.dimensions = f"{v.name}[{k + 1}]", v.valueReference + k, []
+            if starts is not None:
+                e.start = starts[k] if len(starts) == n else starts[0]
+            out.append(e)
+    return tuple(out)
+
+
+def scalar_variables(path: Path | str | None = None) -> tuple:
+    """The FMU's variables as scalars with FMI 2 names and types, whatever its FMI version: an
+    FMI 3 array ``q`` of n elements is q[1] .. q[n], with the value references from that of q on
+    (the FMI 3 FMUs are generated so that these are the FMI 2 names and references), Float64 is
+    Real and Int32 Integer. Copies of fmpy's ModelVariable (cached)."""
+    p = resolve(path)
+    return _scalars(str(p.resolve()), p.stat().st_mtime)
+
+
 def variable_map(path: Path | str | None = None) -> dict:
-    """The FMU's variables (fmpy ScalarVariable) by name."""
-    return {v.name: v for v in read_interface(path).modelVariables}
+    """The FMU's variables by FMI 2 name, as scalars (scalar_variables)."""
+    return {v.name: v for v in scalar_variables(path)}
 
 
 def start_values(path: Path | str | None = None) -> dict[str, float]:
     """Start values of all parameters and inputs, by name (SI units)."""
     out = {}
-    for v in read_interface(path).modelVariables:
+    for v in scalar_variables(path):
         if v.causality in ("parameter", "input") and v.start is not None:
             out[v.name] = float(v.start) if v.type == "Real" else int(v.start)
     return out
@@ -83,7 +131,7 @@ def start_values(path: Path | str | None = None) -> dict[str, float]:
 
 def default_outputs(path: Path | str | None = None) -> list[str]:
     """The outputs a run records by default: q, qd and every wheelset output (not qdd)."""
-    return [v.name for v in read_interface(path).modelVariables
+    return [v.name for v in scalar_variables(path)
             if v.causality == "output" and not v.name.startswith("qdd[")]
 
 

@@ -16,10 +16,12 @@ FMU does not recover from. A failing FMI call raises SimulationError with that s
 and the instance's log.
 
 The FMI version is the caller's choice (open_instance(fmi_version=...)): Instance holds what does
-not depend on it, FMI2Instance the FMI 2.0 calls through fmpy's FMU2Slave. An instance of another
-version implements the same primitives (the methods starting with an underscore, and the fast
-calls _do_step, _get_real, _set_real, _get_integer, _get_boolean on the handle _c, in the C
-API's argument order) beside it.
+not depend on it, FMI2Instance the FMI 2.0 calls through fmpy's FMU2Slave, FMI3Instance the FMI
+3.0 calls through fmpy's FMU3Slave. Each implements the same primitives (the methods starting
+with an underscore, and the fast calls _do_step, _get_real, _set_real, _get_integer,
+_get_boolean on the handle _c, in the FMI 2 C API's argument order). Variables are named and
+referenced as scalars for both (railfmu.core.fmu.scalar_variables: q[1] .. q[23]); the FMI 3
+instance turns them into calls on its arrays.
 """
 from __future__ import annotations
 
@@ -34,9 +36,10 @@ from fmpy import calloc, free
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2LastSuccessfulTime)
+from fmpy.fmi3 import FMU3Slave
 
 from .errors import ParameterError, SimulationError
-from .fmu import read_interface, resolve, unzipped_fmu, variable_map
+from .fmu import fmi_version_key, read_interface, resolve, unzipped_fmu, variable_map
 from .validation import check_start_values, finite
 
 RUNNING, DISCARDED, FAILED = "running", "discarded", "failed"
@@ -292,7 +295,8 @@ class Instance(abc.ABC):
     @property
     def last_successful_time(self) -> float:
         """The time (s) of the FMU's last good state: after a discard, fmi2GetRealStatus's
-        fmi2LastSuccessfulTime (it may lie inside the discarded step); else the current time."""
+        fmi2LastSuccessfulTime or fmi3DoStep's lastSuccessfulTime (it may lie inside the
+        discarded step); else the current time."""
         return self._discarded_at if self.status == DISCARDED else self.time
 
     def _failure(self, exc: FMICallException, t: float) -> SimulationError:
@@ -455,19 +459,203 @@ class FMI2Instance(Instance):
         self.slave = None
 
 
+class _ArrayCalls:
+    """The FMI 2-style calls of the drivers, f(c, vr, n, values) on n scalars, over an FMI 3
+    getter or setter f3(c, vr3, n3, values, nValues) on its variables (arrays included).
+
+    A call whose scalars are all FMI 3 scalars passes straight through. Otherwise a plan, made
+    once per list of references, names the FMI 3 variables that hold them (each whole array
+    once) and where each scalar is among their values: a get reads the variables and picks the
+    scalars; a set reads them, puts the scalars in and writes them back whole."""
+
+    def __init__(self, owner: dict[int, tuple[int, int]], length: dict[int, int], ctype: type):
+        self._owner, self._length, self._ctype = owner, length, ctype
+        self._plans: dict[bytes, tuple | None] = {}
+
+    def plan(self, vr, n: int):
+        key = bytes(memoryview(vr).cast("B")[:4 * n])
+        p = self._plans.get(key, False)
+        if p is False:
+            refs = list(vr[:n])
+            if all(self._owner.get(r, (None, 0)) == (r, 0) and self._length.get(r) == 1 for r in refs):
+                p = None
+            else:
+                unknown = [r for r in refs if r not in self._owner]
+                if unknown:
+                    raise ParameterError(f"value reference {unknown[0]} is not a variable of the FMU", "vr")
+                vars3 = list(dict.fromkeys(self._owner[r][0] for r in refs))
+                start = np.cumsum([0] + [self._length[v] for v in vars3])
+                pos = {v: int(start[k]) for k, v in enumerate(vars3)}
+                idx = np.array([pos[self._owner[r][0]] + self._owner[r][1] for r in refs], dtype=np.intp)
+                n_values = int(start[-1])
+                buf = (self._ctype * n_values)()
+                p = ((ctypes.c_uint * len(vars3))(*vars3), len(vars3), n_values, buf,
+                     np.ctypeslib.as_array(buf), idx)
+            self._plans[key] = p
+        return p
+
+    def getter(self, get3: Callable) -> Callable:
+        ctype = self._ctype
+
+        def get(c, vr, n, out) -> None:
+            p = self.plan(vr, n)
+            if p is None:
+                get3(c, vr, n, out, n)
+                return
+            vr3, n3, nv, buf, view, idx = p
+            get3(c, vr3, n3, buf, nv)
+            np.ctypeslib.as_array(ctypes.cast(out, ctypes.POINTER(ctype)), shape=(n,))[:] = view[idx]
+        return get
+
+    def setter(self, get3: Callable, set3: Callable) -> Callable:
+        ctype = self._ctype
+
+        def set_(c, vr, n, values) -> None:
+            p = self.plan(vr, n)
+            if p is None:
+                set3(c, vr, n, values, n)
+                return
+            vr3, n3, nv, buf, view, idx = p
+            get3(c, vr3, n3, buf, nv)
+            view[idx] = np.ctypeslib.as_array(ctypes.cast(values, ctypes.POINTER(ctype)), shape=(n,))
+            set3(c, vr3, n3, buf, nv)
+        return set_
+
+
+class FMI3Instance(Instance):
+    """An FMI 3.0 Co-Simulation instance through fmpy's FMU3Slave (``slave`` once instantiated),
+    for the FMUs of build/fmi3 (railfmu.core.fmu.fmu_path(fmi_version=3)).
+
+    Variables are the scalars of railfmu.core.fmu.scalar_variables (q[k] is element k of the
+    array q); start values go in whole arrays, the model description's start values where none
+    is given. fmi3DoStep's lastSuccessfulTime is kept for a discarded step (fmpy raises on
+    fmi3Discard, as on fmi2Discard, and the instance reports it the same way). The logger gets
+    the finished text: FMI 3 has no format to unescape and no memory callbacks."""
+
+    fmi_version = "3.0"
+    c_integer = ctypes.c_int32
+    c_boolean = ctypes.c_bool
+    slave: FMU3Slave | None = None
+
+    def _logger(self, env, status, category, message) -> None:
+        def text(b) -> str:
+            return b.decode(errors="replace") if isinstance(b, bytes) else str(b)
+        self.log.append(f"[{text(category)}] {text(message)}")
+
+    def _instantiate(self) -> None:
+        md = self.interface
+        if not md.fmiVersion.startswith("3"):
+            raise ParameterError(f"{self.path} is an FMI {md.fmiVersion} FMU, not FMI 3.0", "fmu")
+        slave = FMU3Slave(guid=md.guid, unzipDirectory=unzipped_fmu(self.path),
+                          modelIdentifier=md.coSimulation.modelIdentifier, instanceName=self.name)
+        try:
+            slave.instantiate(logMessage=self._logger)
+        except Exception as exc:     # fmpy raises a plain Exception when instantiation returns NULL
+            self.status = FAILED
+            slave.freeLibrary()
+            raise self.error(f"fmi3InstantiateCoSimulation failed: {exc}", FAILED, self.start_time) from exc
+        self.slave = slave
+        self._c = slave.component
+        owner, length = {}, {}
+        for v in md.modelVariables:
+            n = int(v.dimensions[0].start) if v.dimensions else 1
+            length[v.valueReference] = n
+            for k in range(n):
+                owner[v.valueReference + k] = (v.valueReference, k)
+        self._vars3 = {v.valueReference: v for v in md.modelVariables}
+        self._length = length
+        reals = _ArrayCalls(owner, length, ctypes.c_double)
+        ints = _ArrayCalls(owner, length, ctypes.c_int32)
+        bools = _ArrayCalls(owner, length, ctypes.c_bool)
+        self._get_real = reals.getter(slave.fmi3GetFloat64)
+        self._set_real = reals.setter(slave.fmi3GetFloat64, slave.fmi3SetFloat64)
+        self._get_integer = ints.getter(slave.fmi3GetInt32)
+        self._get_boolean = bools.getter(slave.fmi3GetBoolean)
+        flags = [ctypes.c_bool() for _ in range(3)]
+        last = ctypes.c_double()
+        refs = [ctypes.byref(f) for f in flags] + [ctypes.byref(last)]
+        do_step3 = slave.fmi3DoStep
+        self._last_time = self.start_time
+
+        def do_step(c, t: float, H: float, no_set_prior: bool) -> None:
+            try:
+                do_step3(c, t, H, no_set_prior, *refs)
+            except FMICallException as exc:
+                if exc.status == _DISCARD:
+                    self._last_time = last.value
+                raise
+        self._do_step = do_step
+
+    def _setup_experiment(self) -> None:
+        """FMI 3 sets up the experiment on entering initialization mode (_enter_initialization)."""
+
+    def _set_start_values(self) -> None:
+        s, md_vars = self.slave, self._vars3
+        whole: dict[int, list] = {}
+        for name, value in self.start_values.items():
+            v = self.variables[name]
+            vr3 = v.valueReference
+            while vr3 not in md_vars:            # an element of an array: the array's reference
+                vr3 -= 1
+            if vr3 not in whole:
+                v3 = md_vars[vr3]
+                n = self._length[vr3]
+                starts = str(v3.start).split() if v3.start is not None else ["0"] * n
+                whole[vr3] = [float(x) if v3.type == "Float64" else int(float(x)) if v3.type == "Int32"
+                              else x == "true" for x in (starts if len(starts) == n else starts * n)]
+            whole[vr3][v.valueReference - vr3] = value
+        for vr3, values in whole.items():
+            t = md_vars[vr3].type
+            if t == "Float64":
+                s.setFloat64([vr3], [float(x) for x in values])
+            elif t == "Boolean":
+                s.setBoolean([vr3], [bool(x) for x in values])
+            else:
+                s.setInt32([vr3], [int(x) for x in values])
+
+    def _enter_initialization(self) -> None:
+        self.slave.enterInitializationMode(startTime=self.start_time, stopTime=self.stop_time)
+
+    def _exit_initialization(self) -> None:
+        self.slave.exitInitializationMode()
+
+    def _last_successful_time(self, t: float) -> float:
+        return float(self._last_time)
+
+    def _get_state(self):
+        return self.slave.getFMUState()
+
+    def _set_state(self, handle) -> None:
+        self.slave.setFMUState(handle)
+
+    def _free_state(self, handle) -> None:
+        self.slave.freeFMUState(handle)
+
+    def _serialize_state(self, handle) -> bytes:
+        return self.slave.serializeFMUState(handle)
+
+    def _deserialize_state(self, data: bytes):
+        return self.slave.deserializeFMUState(data)
+
+    def _terminate(self) -> None:
+        self.slave.terminate()
+
+    def _free(self) -> None:
+        self.slave.freeInstance()
+        self.slave = None
+
+
 #: the instance class of each FMI version
-INSTANCE_CLASSES: dict[str, type[Instance]] = {"2.0": FMI2Instance}
+INSTANCE_CLASSES: dict[str, type[Instance]] = {"2.0": FMI2Instance, "3.0": FMI3Instance}
 
 
 def open_instance(fmu: Path | str | None = None, start_values: Mapping[str, float] | None = None, *,
-                  fmi_version: str = "2.0", **kwargs) -> Instance:
-    """An instance of the FMU at `fmu` for the FMI version the caller chooses (not yet
-    instantiated: use it as a context manager, or call its state methods). kwargs as Instance."""
-    cls = INSTANCE_CLASSES.get(fmi_version)
-    if cls is None:
-        raise ParameterError(f"fmi_version = {fmi_version!r}: use one of {', '.join(INSTANCE_CLASSES)}",
-                             "fmi_version")
-    return cls(fmu, start_values, **kwargs)
+                  fmi_version: int | str = "2.0", **kwargs) -> Instance:
+    """An instance of the FMU at `fmu` for the FMI version the caller chooses (2 or 3; not yet
+    instantiated: use it as a context manager, or call its state methods). `fmu` None is the
+    vehicle FMU of that version's build. kwargs as Instance."""
+    key = fmi_version_key(fmi_version)
+    return INSTANCE_CLASSES[key](resolve(fmu, key), start_values, **kwargs)
 
 
 class OutputRows:

@@ -5,7 +5,7 @@ with the simulated duration.
 fmpy's ``simulate_fmu`` keeps every sample in Python lists and then copies them into one numpy
 array (a long run is held twice), and its recorder costs tens of microseconds per sample. Here a
 fixed block of ``block_rows`` samples is filled through the raw ``fmi2GetReal`` call (no
-per-sample Python lists): ``iter_blocks`` yields the blocks (``railfmu.simulate`` stacks them into
+per-sample Python lists; the FMI 3.0 FMU through its arrays): ``iter_blocks`` yields the blocks (``railfmu.simulate`` stacks them into
 its result), ``simulate_to_csv`` appends each to a CSV file as soon as it is full, so that its
 memory is one block, whatever the duration.
 
@@ -22,8 +22,8 @@ import numpy as np
 from fmpy.simulation import Input
 
 from .errors import SimulationError
-from .fmu import default_outputs, resolve
-from .instance import FMI2Instance
+from .fmu import default_outputs, fmi_version_key, resolve
+from .instance import open_instance
 from .results import CSV_FORMAT
 from .units import KMH
 from .validation import non_negative, positive_int, whole_steps
@@ -32,10 +32,11 @@ from .validation import non_negative, positive_int, whole_steps
 def iter_blocks(speed_kmh: float = 250.0, duration: float = 60.0, output_interval: float = 0.01,
                 start_values: Mapping[str, float] | None = None, outputs: Iterable[str] | None = None,
                 fmu: Path | str | None = None, input: np.ndarray | None = None,
-                block_rows: int = 1024) -> Iterator[np.ndarray]:
+                block_rows: int = 1024, fmi_version: int | str = "2.0") -> Iterator[np.ndarray]:
     """Run the vehicle FMU and yield its samples in blocks of at most `block_rows` rows.
 
-    Arguments as railfmu.simulate (speed in km/h, times in s, SI start values). Each block is a
+    Arguments as railfmu.simulate (speed in km/h, times in s, SI start values, the FMI version
+    of the FMU, 2 or 3). Each block is a
     float64 array of shape (rows, 1 + len(outputs)): column 0 is time (s), then the outputs in
     the given order (Integer and Boolean outputs as numbers). The first block starts at t = 0.
     The block is a fresh array each time (the caller may keep it). Raises ValueError
@@ -44,10 +45,11 @@ def iter_blocks(speed_kmh: float = 250.0, duration: float = 60.0, output_interva
     speed = non_negative("speed_kmh", speed_kmh, "km/h")
     steps = whole_steps(duration, output_interval)
     positive_int("block_rows", block_rows)
-    path = resolve(fmu)
+    version = fmi_version_key(fmi_version)
+    path = resolve(fmu, version)
     names = list(outputs) if outputs is not None else default_outputs(path)
-    inst = FMI2Instance(path, {**dict(start_values or {}), "v": speed / KMH}, name="railfmu-stream",
-                        stop_time=duration)
+    inst = open_instance(path, {**dict(start_values or {}), "v": speed / KMH}, fmi_version=version,
+                         name="railfmu-stream", stop_time=duration)
     rows, error = None, None
     try:
         inst.enter_initialization()
@@ -82,7 +84,8 @@ def iter_blocks(speed_kmh: float = 250.0, duration: float = 60.0, output_interva
 def simulate_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float = 60.0,
                     output_interval: float = 0.01, start_values: Mapping[str, float] | None = None,
                     outputs: Iterable[str] | None = None, fmu: Path | str | None = None,
-                    input: np.ndarray | None = None, block_rows: int = 1024) -> Path:
+                    input: np.ndarray | None = None, block_rows: int = 1024,
+                    fmi_version: int | str = "2.0") -> Path:
     """Run the vehicle FMU and write its samples to the CSV file `path` as the run goes.
 
     Arguments as railfmu.simulate (km/h, s, SI). The file has a header line ``time,<outputs>``
@@ -91,8 +94,9 @@ def simulate_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float 
     On failure the rows finished so far stay in the file and SimulationError is raised.
     Returns the path."""
     path = Path(path)
-    names = list(outputs) if outputs is not None else default_outputs(fmu)
-    blocks = iter_blocks(speed_kmh, duration, output_interval, start_values, names, fmu, input, block_rows)
+    names = list(outputs) if outputs is not None else default_outputs(resolve(fmu, fmi_version_key(fmi_version)))
+    blocks = iter_blocks(speed_kmh, duration, output_interval, start_values, names, fmu, input, block_rows,
+                         fmi_version)
     row = ",".join([CSV_FORMAT] * (1 + len(names))) + "\n"
     with open(path, "w") as f:
         f.write(",".join(["time"] + names) + "\n")
