@@ -417,7 +417,7 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
         linear=lc, mode_checks=checks, curve=curve, conclusions=concl, figures=figs, timing=timing,
         settings=dict(duration=duration, dwell=dwell, up_dwell=up_dwell, step=step_kmh, fine=fine_step_kmh,
                       bottom=bottom_kmh, top=top, kick=kick, d=d, params=p, overrides=sv,
-                      guid=read_interface(path).guid)))
+                      guid=read_interface(path).guid, fmi_version=read_interface(path).fmiVersion)))
     report = out / "report.md"
     report.write_text(text)
     return report
@@ -454,7 +454,7 @@ def _render(r: ReportData) -> str:
     L = []
     add = L.append
     add("# Hunting stability of the Klasztorny (2004) Shinkansen vehicle model\n")
-    add(f"Written by `python -m railfmu report` (railfmu {__version__}, FMU {s['guid']}) on "
+    add(f"Written by `python -m railfmu report` (railfmu {__version__}, FMU {s['guid']}, FMI {s['fmi_version']}) on "
         f"{datetime.datetime.now().isoformat(timespec='seconds')}; {timing['total']:.0f} s wall time. "
         "Every number below was measured in this run.\n")
     if s["overrides"]:
