@@ -80,6 +80,9 @@ class Instance(abc.ABC):
         self.interface = read_interface(self.path)
         if self.interface.coSimulation is None:
             raise ParameterError(f"{self.path} does not support co-simulation", "fmu")
+        if self.fmi_version and self.interface.fmiVersion.split(".")[0] != self.fmi_version.split(".")[0]:
+            raise ParameterError(f"{self.path} is an FMI {self.interface.fmiVersion} FMU, not FMI {self.fmi_version}",
+                                 "fmu")
         self.variables = variable_map(self.path)
         self.start_values = check_start_values(dict(start_values or {}), self.path)
         self.name = name
@@ -544,8 +547,6 @@ class FMI3Instance(Instance):
 
     def _instantiate(self) -> None:
         md = self.interface
-        if not md.fmiVersion.startswith("3"):
-            raise ParameterError(f"{self.path} is an FMI {md.fmiVersion} FMU, not FMI 3.0", "fmu")
         slave = FMU3Slave(guid=md.guid, unzipDirectory=unzipped_fmu(self.path),
                           modelIdentifier=md.coSimulation.modelIdentifier, instanceName=self.name)
         try:
