@@ -252,13 +252,14 @@ SAN_CFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-f
 $(eval $(call FLAGS_template,$(SAN),$$(SAN_CFLAGS)))
 $(foreach f,$(FMUS),$(eval $(call FMU_template,$(f),$(SAN),$$(SAN_CFLAGS))))
 $(eval $(call KERNEL_template,$(SAN)))
+$(foreach f,$(FMUS),$(eval $(call FMU3_template,$(f),$(SAN),$$(SAN_CFLAGS))))
 $(SAN)/tests/fmi_driver: $(DRIVER_SRC) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CWARN) $(SAN_CFLAGS) $(FPCONTRACT) -I$(FMI_HEADERS) -o $@ $< $(DRIVER_LIBS)
-test-sanitize: $(DEPS_STAMP) $(foreach f,$(FMUS),$(SAN)/$(f).fmu) $(SAN)/tests/fmi_driver
+test-sanitize: $(DEPS_STAMP) $(foreach f,$(FMUS),$(SAN)/$(f).fmu $(SAN)/fmi3/$(f).fmu) $(SAN)/tests/fmi_driver
 	RAILFMU_FMU_DIR=$(SAN) RAILFMU_SANITIZE=1 LD_PRELOAD="$$($(CC) -print-file-name=libasan.so)" \
 	ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-	    $(PYTHON) -m pytest -q -p no:cacheprovider tests/test_fmi_conformance.py
+	    $(PYTHON) -m pytest -q -p no:cacheprovider tests/test_fmi_conformance.py tests/test_fmi3.py
 
 # libFuzzer: one target per FMU, linked with its sources; FUZZ_TIME seconds in all (split evenly)
 FUZZ_TIME   ?= 60
@@ -285,9 +286,25 @@ $(BUILD)/fuzz/$(1)/fuzz_fmi: tests/c/fuzz_fmi.c $$($(1)_SRC) $$($(1)_HDR) $(COMM
 	    -o $$@ tests/c/fuzz_fmi.c $(COMMON_SRC) $$($(1)_SRC) -lm
 endef
 $(foreach f,$(FMUS),$(eval $(call FUZZ_template,$(f))))
-fuzz: $(foreach f,$(FMUS),$(BUILD)/fuzz/$(f)/fuzz_fmi)
-	@each=$$(( $(FUZZ_TIME) / $(words $(FMUS)) )); [ $$each -ge 1 ] || each=1; \
-	for f in $(FMUS); do \
+# the FMI 3.0 layer: tests/c/fuzz_fmi3.c, one target per FMU (FUZZ3_CC, FUZZ3_CFLAGS: the fixed
+# programs of its main() with gcc, for valgrind)
+define FUZZ3_template
+$(BUILD)/fuzz/fmi3-$(1)/fuzz_fmi: tests/c/fuzz_fmi3.c $$($(1)_SRC) $$($(1)_HDR) $(FMI3_SRC) $(COMMON_HDR) $(BUILD)/gen/$(1)/model_vars.h \
+    $(BUILD)/fmi3/gen/$(1)/model_vars3.h $$(call $(1)_GEN,$(BUILD)) | $(FUZZ_STAMP)
+	@mkdir -p $$(@D)
+	$$(FUZZ_CC) $$(CWARN) $$(FUZZ_CFLAGS) $$(FPCONTRACT) -I$(BUILD)/fmi3/gen/$(1) -I$(BUILD)/gen/$(1) -I$$($(1)_DIR) -Ifmu_src/common \
+	    -I$$(FMI_HEADERS) -o $$@ tests/c/fuzz_fmi3.c $(FMI3_SRC) $$($(1)_SRC) -lm
+$(BUILD)/tests/fmi3-$(1)-check: tests/c/fuzz_fmi3.c $$($(1)_SRC) $$($(1)_HDR) $(FMI3_SRC) $(COMMON_HDR) $(BUILD)/gen/$(1)/model_vars.h \
+    $(BUILD)/fmi3/gen/$(1)/model_vars3.h $$(call $(1)_GEN,$(BUILD)) | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	$$(CC) $$(CWARN) -O1 -g $$(FPCONTRACT) -DFUZZ3_MAIN -I$(BUILD)/fmi3/gen/$(1) -I$(BUILD)/gen/$(1) -I$$($(1)_DIR) \
+	    -Ifmu_src/common -I$$(FMI_HEADERS) -o $$@ tests/c/fuzz_fmi3.c $(FMI3_SRC) $$($(1)_SRC) -lm
+endef
+$(foreach f,$(FMUS),$(eval $(call FUZZ3_template,$(f))))
+FUZZ_TARGETS := $(FMUS) $(addprefix fmi3-,$(FMUS))
+fuzz: $(foreach f,$(FMUS),$(BUILD)/fuzz/$(f)/fuzz_fmi $(BUILD)/fuzz/fmi3-$(f)/fuzz_fmi)
+	@each=$$(( $(FUZZ_TIME) / $(words $(FUZZ_TARGETS)) )); [ $$each -ge 1 ] || each=1; \
+	for f in $(FUZZ_TARGETS); do \
 	  d=$(BUILD)/fuzz/$$f; mkdir -p $$d/corpus; \
 	  echo "fuzz: $$f for $$each s"; \
 	  $$d/fuzz_fmi -max_total_time=$$each -timeout=20 -rss_limit_mb=2048 -max_len=4096 \
@@ -302,7 +319,13 @@ VALGRIND_OPTS := --error-exitcode=99 --leak-check=full --show-leak-kinds=definit
 deps-valgrind:
 	@command -v valgrind >/dev/null 2>&1 || { apt-get update -qq && \
 	  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends valgrind; }
-valgrind: deps-valgrind fmus $(BUILD)/tests/fmi_driver_vg
+valgrind: deps-valgrind fmus $(BUILD)/tests/fmi_driver_vg $(foreach f,$(FMUS),$(BUILD)/tests/fmi3-$(f)-check)
+	@for f in $(FMUS); do \
+	  echo "valgrind: $$f FMI 3.0 (tests/c/fuzz_fmi3.c, fixed programs)"; \
+	  valgrind $(VALGRIND_OPTS) --log-file=$(BUILD)/tests/$$f.fmi3.valgrind $(BUILD)/tests/fmi3-$$f-check \
+	    || { cat $(BUILD)/tests/$$f.fmi3.valgrind; exit 1; }; \
+	  grep -E "ERROR SUMMARY|in use at exit|definitely lost" $(BUILD)/tests/$$f.fmi3.valgrind | sed 's/^==[0-9]*== /  /'; \
+	done
 	@for f in $(FMUS); do \
 	  $(PYTHON) tests/c/fmu_plan.py $(BUILD)/$$f.fmu $(BUILD)/tests/$$f.plan || exit 1; \
 	  for cmd in run state callbacks; do \
