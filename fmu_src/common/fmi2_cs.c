@@ -9,6 +9,12 @@
 
 #include <string.h>
 
+/* FMI2_FUNCTION_PREFIX (fmu_core.h): headers that ignore the prefix (fmpy's) get it here. */
+#if defined(FMI2_FUNCTION_PREFIX) && !defined(fmi2Paste)
+#undef fmi2FullName
+#define fmi2FullName(name) FMU_PREFIXED(name)
+#endif
+
 /* ---- one mask per function: the states in which the FMI 2.0 standard's Co-Simulation table
  * (section 4.2.4) allows the call. stepInProgress and stepCanceled never occur: fmi2DoStep is
  * synchronous (canRunAsynchronuously = false), so fmi2CancelStep is never allowed. ---- */
