@@ -35,13 +35,14 @@ def fmi3_function_names() -> list[str]:
 class FMU3:
     """One built FMI 3 FMU: model description, shared library, and the variables by name."""
 
-    def __init__(self, path: Path):
+    def __init__(self, path: Path, so: Path | None = None):
+        """so: another build of the FMU's binary to load instead of the shipped one."""
         self.path = Path(path)
         self.md = read_model_description(str(self.path))
         self.identifier = self.md.coSimulation.modelIdentifier
         self.token = self.md.guid
         self.dir = Path(unzipped_fmu(self.path))
-        self.so = self.dir / "binaries" / "x86_64-linux" / f"{self.identifier}.so"
+        self.so = Path(so) if so is not None else self.dir / "binaries" / "x86_64-linux" / f"{self.identifier}.so"
         self.lib = C.CDLL(str(self.so))
         self.by_name = {v.name: v for v in self.md.modelVariables}
         self.zip_names = zipfile.ZipFile(self.path).namelist()

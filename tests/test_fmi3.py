@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import ctypes as C
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -18,6 +19,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
+from fmpy.build import build_platform_binary
 from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave
 from fmpy.validation import validate_fmu
@@ -468,3 +470,33 @@ def test_a_discarded_step_returns_fmi3discard_with_its_last_successful_time(vehi
     assert s.lib.fmi3SetFMUState(s.c, at_start) == OK
     assert run_to_discard() == (DISCARD, t, last)        # the restored state runs the same way again
     s.free()
+
+
+def test_the_fmu_builds_from_its_sources_with_fmpy_and_runs_to_the_same_bits(tmp_path):
+    """fmpy's builder (CMake, reading sources/buildDescription.xml) rebuilds the Track from the
+    sources it ships; the rebuilt binary steps to the bits of the shipped one."""
+    f = fmu3("Track")
+    tree = tmp_path / "tree"
+    F3.zipfile.ZipFile(f.path).extractall(tree)
+    shipped = tree / "binaries" / "x86_64-linux" / "Track.so"
+    keep = tmp_path / "shipped.so"
+    keep.write_bytes(shipped.read_bytes())
+    shutil.rmtree(tree / "binaries")
+    (tmp_path / "cmake").mkdir()
+    build_platform_binary(str(tree), build_dir=str(tmp_path / "cmake"))
+    rebuilt = tree / "binaries" / "x86_64-linux" / "Track.so"
+    assert rebuilt.exists()
+    rows = {}
+    for which, so in (("shipped", keep), ("rebuilt", rebuilt)):
+        s = F3.FMU3(f.path, so=so).instantiate()
+        assert s.start({"v": 70.0}) == OK
+        t, out = 0.0, []
+        for _ in range(200):
+            u = track(t)
+            s.set_float64([f.by_name[k].valueReference for k in u], list(u.values()))
+            assert s.do_step(t, 1e-3)[0] == OK
+            t += 1e-3
+            out += s.all_float64()
+        s.free()
+        rows[which] = bits(out).tobytes()
+    assert rows["rebuilt"] == rows["shipped"]
