@@ -500,3 +500,22 @@ def test_the_fmu_builds_from_its_sources_with_fmpy_and_runs_to_the_same_bits(tmp
         s.free()
         rows[which] = bits(out).tobytes()
     assert rows["rebuilt"] == rows["shipped"]
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_the_win64_dll_needs_system_dlls_only_and_exports_every_fmi3_function(name):
+    f = fmu3(name)
+    if f"binaries/x86_64-windows/{name}.dll" not in f.zip_names:
+        pytest.skip("built without mingw-w64 (WIN64=0)")
+    objdump = shutil.which("x86_64-w64-mingw32-objdump")
+    if objdump is None:
+        pytest.skip("x86_64-w64-mingw32-objdump not found")
+    text = subprocess.run([objdump, "-p", str(f.dir / "binaries" / "x86_64-windows" / f"{name}.dll")],
+                          capture_output=True, text=True, check=True).stdout
+    imports = set(re.findall(r"DLL Name: (\S+)", text))
+    assert imports and all(re.fullmatch(r"(kernel32|msvcrt|ucrtbase|api-ms-win-crt-[a-z0-9-]+)\.dll", i, re.I)
+                           for i in imports), imports
+    table = text.split("[Ordinal/Name Pointer] Table")[1].split("\n\n")[0]
+    exports = set(re.findall(r"\]\s+(\w+)\s*$", table, re.M))
+    assert set(F3.fmi3_function_names()) <= exports
+    assert not any(e.startswith("fmi2") for e in exports)

@@ -18,6 +18,7 @@
  * Work per input is bounded so that a slow input means a real problem: at most 40 steps,
  * communication steps of at most 100 internal steps where a parameter `h` sets them, and
  * tunable Integer parameters (iteration limits) clamped to 1000 before each step. */
+#include "fmi2Functions.h"
 #include "fmu_model.h"
 
 #include <math.h>
