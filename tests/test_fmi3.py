@@ -519,3 +519,22 @@ def test_the_win64_dll_needs_system_dlls_only_and_exports_every_fmi3_function(na
     exports = set(re.findall(r"\]\s+(\w+)\s*$", table, re.M))
     assert set(F3.fmi3_function_names()) <= exports
     assert not any(e.startswith("fmi2") for e in exports)
+
+
+def test_output_derivatives_of_an_array_are_those_of_its_elements(vehicle3):
+    """fmi3GetOutputDerivatives on q gives q' = qd, element by element, as the FMI 2 FMU does for
+    each q[k]; on qdd (no third derivative in Newmark's scheme) zeros and fmi3Warning naming the
+    first element; a wrong nValues is refused."""
+    s = started(vehicle3, {"v": 250 / 3.6, "q_start": [0.01] + [0.0] * 22})
+    for k in range(50):
+        assert s.do_step(k * 1e-3, 1e-3)[0] == OK
+    q, qd, qdd = (vehicle3.by_name[n].valueReference for n in ("q", "qd", "qdd"))
+    assert s.lib.fmi3SetDebugLogging(s.c, True, 1, (C.c_char_p * 1)(b"logStatusWarning")) == OK
+    order, out = (C.c_int32 * 1)(1), (C.c_double * 23)()
+    assert s.lib.fmi3GetOutputDerivatives(s.c, (C.c_uint * 1)(q), 1, order, out, 23) == OK
+    assert bits(list(out)).tolist() == bits(s.get_float64([qd])[1]).tolist() and any(x != 0 for x in out)
+    assert s.lib.fmi3GetOutputDerivatives(s.c, (C.c_uint * 1)(qdd), 1, order, out, 23) == 1     # fmi3Warning
+    assert list(out) == [0.0] * 23 and "qdd[1]: no derivative" in s.messages()[-1]
+    assert s.lib.fmi3GetOutputDerivatives(s.c, (C.c_uint * 1)(q), 1, order, out, 22) == ERROR
+    assert "nValues = 22, but q holds 23 values" in s.messages()[-1]
+    s.free()

@@ -53,6 +53,7 @@ static void emit2(const fmu_host *h, const char *name, fmu_status status, const 
 
 static const fmu_layer LAYER2 = {
     "fmi2",
+    "GUID",
     {"instantiated", "initialization mode", "step complete", "step failed", "terminated", "error", "fatal"},
     emit2};
 

@@ -52,6 +52,7 @@ static void emit3(const fmu_host *h, const char *name, fmu_status status, const 
 
 static const fmu_layer LAYER3 = {
     "fmi3",
+    "instantiation token",
     {"Instantiated", "Initialization Mode", "Step Mode", "Step Discarded", "Terminated", "Error", "Fatal"},
     emit3};
 
@@ -78,12 +79,15 @@ static fmu_status check3(fmu_instance *in, const char *fn, const fmi3ValueRefere
         const size_t n = length3(vr[k]);
         if (!n) return fmu_fail(in, "%s: unknown value reference %u", fn, (unsigned)vr[k]);
         if (FMU_VARS[vr[k]].type != t)
-            return fmu_fail(in, "%s: value reference %u is of type %s", fn, (unsigned)vr[k],
+            return fmu_fail(in, "%s: %s is of type %s", fn, FMU3_NAME[vr[k]],
                             FMU_VARS[vr[k]].type == FMU_REAL ? "Float64" : FMU_VARS[vr[k]].type == FMU_INTEGER ? "Int32" : "Boolean");
         total += n;
     }
-    if (total != nValues)
+    if (total != nValues) {
+        if (nvr == 1)
+            return fmu_fail(in, "%s: nValues = %zu, but %s holds %zu values", fn, nValues, FMU3_NAME[vr[0]], total);
         return fmu_fail(in, "%s: nValues = %zu, but the %zu value references hold %zu values", fn, nValues, nvr, total);
+    }
     return FMU_OK;
 }
 
@@ -327,7 +331,7 @@ static fmu_status dependent3(fmu_instance *in, const char *fn, fmi3ValueReferenc
 {
     if (!length3(vr)) return fmu_fail(in, "%s: unknown value reference %u", fn, (unsigned)vr);
     if (FMU_VARS[vr].causality != FMU_OUTPUT || !FMU3_DEPENDENCIES_LISTED[vr])
-        return fmu_fail(in, "%s: %s is not an output with declared dependencies", fn, FMU_VARS[vr].name);
+        return fmu_fail(in, "%s: %s is not an output with declared dependencies", fn, FMU3_NAME[vr]);
     return FMU_OK;
 }
 
@@ -364,7 +368,7 @@ fmi3Status fmi3GetVariableDependencies(fmi3Instance instance, fmi3ValueReference
     for (size_t k = 0; k < n_dependencies(); k++) n += in_variable(FMU3_DEPENDENCIES[k].dependent, dependent);
     if (nDependencies != n)
         return (fmi3Status)fmu_fail(in, "fmi3GetVariableDependencies: nDependencies = %zu, %s has %zu", nDependencies,
-                                    FMU_VARS[dependent].name, n);
+                                    FMU3_NAME[dependent], n);
     if (n > 0 && (!elementIndicesOfDependent || !independents || !elementIndicesOfIndependents || !dependencyKinds))
         return (fmi3Status)fmu_fail(in, "fmi3GetVariableDependencies: NULL array with nDependencies = %zu", n);
     size_t j = 0;

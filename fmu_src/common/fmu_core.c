@@ -323,8 +323,7 @@ fmu_instance *fmu_instantiate(const fmu_host *host, const char *fn, const char *
         return NULL;
     }
     if (!guid || strcmp(guid, MODEL_GUID) != 0) {
-        instantiate_error(host, name, "%s: %s '%s' does not match %s", fn,
-                          strcmp(host->layer->api, "fmi2") == 0 ? "GUID" : "instantiation token",
+        instantiate_error(host, name, "%s: %s '%s' does not match %s", fn, host->layer->token_name,
                           guid ? guid : "(null)", MODEL_GUID);
         return NULL;
     }

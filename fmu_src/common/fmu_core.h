@@ -129,6 +129,7 @@ struct fmu_host;
 /* What a layer tells the core about its FMI version. */
 typedef struct {
     const char *api;                           /* "fmi2" or "fmi3": prefix of function names in messages */
+    const char *token_name;                    /* what the version calls MODEL_GUID ("GUID", "instantiation token") */
     const char *state_names[FMU_N_STATES];     /* the standard's name of each state bit */
     /* Passes one finished message to the importer's logger (host->logger, not NULL). */
     void (*emit)(const struct fmu_host *host, const char *instance_name, fmu_status status, const char *category,

@@ -300,6 +300,15 @@ def header(root, scalars, vars3, ident: str, src: str) -> str:
         out.append("    " + ", ".join(str(x) for x in length[k:k + 16]) + ",")
     out.append("};")
     out.append("")
+    out.append("/* FMU3_NAME[vr]: the FMI 3 name of the variable with value reference vr (NULL if vr is not one). */")
+    names = ["NULL"] * n
+    for v in vars3:
+        names[v.vr] = '"' + v.name.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    out.append(f"static const char *const FMU3_NAME[{n}] = {{")
+    for k in range(0, n, 8):
+        out.append("    " + ", ".join(names[k:k + 8]) + ",")
+    out.append("};")
+    out.append("")
     out.append("/* Per-element output dependencies (ModelStructure/Outputs of the FMI 2 description): the scalar")
     out.append(" * that depends, the scalar it depends on (both FMI 2 references) and the kind. */")
     out.append("typedef struct { unsigned dependent, independent; int kind; } fmu3_dependency;")
