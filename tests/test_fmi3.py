@@ -538,3 +538,77 @@ def test_output_derivatives_of_an_array_are_those_of_its_elements(vehicle3):
     assert s.lib.fmi3GetOutputDerivatives(s.c, (C.c_uint * 1)(q), 1, order, out, 22) == ERROR
     assert "nValues = 22, but q holds 23 values" in s.messages()[-1]
     s.free()
+
+
+# The FMI 3.0 Co-Simulation state machine for an FMU without event mode, clocks or structural
+# parameters, transcribed from the standard independently of fmi3_cs.c: the states in which each
+# function may be called (Step Discarded: after fmi3Discard; the importer may read values, save
+# or set states, terminate or reset, but not step).
+STATES = ("Instantiated", "Initialization Mode", "Step Mode", "Step Discarded", "Terminated")
+ALLOWED = {
+    "fmi3EnterInitializationMode": {"Instantiated"},
+    "fmi3ExitInitializationMode": {"Initialization Mode"},
+    "fmi3DoStep": {"Step Mode"},
+    "fmi3Terminate": {"Step Mode", "Step Discarded"},
+    "fmi3GetFloat64": {"Initialization Mode", "Step Mode", "Step Discarded", "Terminated"},
+    "fmi3SetFloat64": {"Instantiated", "Initialization Mode", "Step Mode"},
+    "fmi3GetOutputDerivatives": {"Step Mode", "Step Discarded", "Terminated"},
+    "fmi3GetFMUState": set(STATES),
+    "fmi3Reset": set(STATES),
+    "fmi3EnterEventMode": set(),
+    "fmi3EnterStepMode": set(),
+}
+
+
+def in_state(f: F3.FMU3, state: str) -> F3.Instance3:
+    s = f.instantiate()
+    if state == "Instantiated":
+        return s
+    if state == "Step Discarded":          # the flange force overflows within the first steps
+        assert s.start({"G": 1e306, "q_start": [0.0149] + [0.0] * 22, "qd_start": [0.5] + [0.0] * 22}) == OK
+        t = 0.0
+        while s.do_step(t, 1e-3)[0] == OK:
+            t += 1e-3
+            assert t < 0.5
+        return s
+    assert s.lib.fmi3EnterInitializationMode(s.c, False, 0.0, 0.0, False, 0.0) == OK
+    if state == "Initialization Mode":
+        return s
+    assert s.lib.fmi3ExitInitializationMode(s.c) == OK
+    if state == "Terminated":
+        assert s.lib.fmi3Terminate(s.c) == OK
+    return s
+
+
+def call(f: F3.FMU3, s: F3.Instance3, fn: str) -> int:
+    q, rail = f.by_name["q"].valueReference, f.by_name["wheelset[1].rail.y"].valueReference
+    if fn == "fmi3EnterInitializationMode":
+        return s.lib.fmi3EnterInitializationMode(s.c, False, 0.0, 0.0, False, 0.0)
+    if fn == "fmi3DoStep":          # from t = 0, the time of every instance in Step Mode here
+        return s.do_step(0.0, 1e-3)[0]
+    if fn == "fmi3GetFloat64":
+        return s.get_float64([q])[0]
+    if fn == "fmi3SetFloat64":
+        return s.set_float64([rail], [1e-4])
+    if fn == "fmi3GetOutputDerivatives":
+        return s.lib.fmi3GetOutputDerivatives(s.c, (C.c_uint * 1)(q), 1, (C.c_int32 * 1)(1), (C.c_double * 23)(), 23)
+    if fn == "fmi3GetFMUState":
+        st, state = s.get_state()
+        if st == OK:
+            s.lib.fmi3FreeFMUState(s.c, C.byref(state))
+        return st
+    return getattr(s.lib, fn)(s.c)
+
+
+@pytest.mark.parametrize("fn", list(ALLOWED))
+def test_every_function_follows_the_fmi3_state_machine(vehicle3, fn):
+    for state in STATES:
+        s = in_state(vehicle3, state)
+        n = len(s.log)
+        st = call(vehicle3, s, fn)
+        refused = [m for m in s.messages()[n:] if "not allowed in state" in m]
+        if state in ALLOWED[fn]:
+            assert st in (OK, 1) and not refused, (fn, state, st, s.messages()[n:])
+        else:
+            assert st == ERROR and refused and f"'{state}'" in refused[0], (fn, state, st, s.messages()[n:])
+        s.free()
