@@ -114,3 +114,12 @@ def test_cli_run_with_fmi_3_writes_the_same_csv_and_states_the_version(vehicle3,
     r = subprocess.run([sys.executable, "-m", "railfmu", "run", "--fmi", "4", "--out", str(tmp_path / "x")],
                        capture_output=True, text=True, cwd=REPO)
     assert r.returncode == 2 and "error:" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_the_fmi_version_defaults_to_that_of_the_fmu_given(vehicle3):
+    a = railfmu.simulate(speed_kmh=250.0, duration=0.2, output_interval=1e-3, fmu=vehicle3, progress=False)
+    b = railfmu.simulate(speed_kmh=250.0, duration=0.2, output_interval=1e-3, fmi_version=3, progress=False)
+    assert same_bits(a, b)
+    assert isinstance(open_instance(vehicle3), FMI3Instance) and isinstance(open_instance(), FMI2Instance)
+    with pytest.raises(ParameterError, match="FMI 3.0 FMU, not FMI 2.0"):     # a version that contradicts the FMU
+        open_instance(vehicle3, fmi_version=2)

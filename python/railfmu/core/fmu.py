@@ -38,6 +38,16 @@ def fmi_version_key(version: int | float | str) -> str:
     return key
 
 
+def fmi_version_for(fmu: Path | str | None, fmi_version: int | str | None) -> str:
+    """The FMI version to run `fmu` with: `fmi_version` when given (checked), else that of the FMU
+    at `fmu` (its model description), else 2.0 (the build's default FMUs)."""
+    if fmi_version is not None:
+        return fmi_version_key(fmi_version)
+    if fmu is None:
+        return "2.0"
+    return fmi_version_key(read_interface(fmu).fmiVersion.split(".")[0])
+
+
 def fmu_path(name: str = "RailVehicle", fmi_version: int | str = "2.0") -> Path:
     """Path of a built FMU of the FMI version (2.0: build/<name>.fmu, 3.0: build/fmi3/<name>.fmu).
     ``RAILFMU_FMU_DIR`` overrides the build directory (default ``build/``)."""

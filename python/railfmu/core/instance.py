@@ -39,7 +39,7 @@ from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFr
 from fmpy.fmi3 import FMU3Slave
 
 from .errors import ParameterError, SimulationError
-from .fmu import fmi_version_key, read_interface, resolve, unzipped_fmu, variable_map
+from .fmu import fmi_version_for, read_interface, resolve, unzipped_fmu, variable_map
 from .validation import check_start_values, finite
 
 RUNNING, DISCARDED, FAILED = "running", "discarded", "failed"
@@ -651,11 +651,11 @@ INSTANCE_CLASSES: dict[str, type[Instance]] = {"2.0": FMI2Instance, "3.0": FMI3I
 
 
 def open_instance(fmu: Path | str | None = None, start_values: Mapping[str, float] | None = None, *,
-                  fmi_version: int | str = "2.0", **kwargs) -> Instance:
-    """An instance of the FMU at `fmu` for the FMI version the caller chooses (2 or 3; not yet
-    instantiated: use it as a context manager, or call its state methods). `fmu` None is the
-    vehicle FMU of that version's build. kwargs as Instance."""
-    key = fmi_version_key(fmi_version)
+                  fmi_version: int | str | None = None, **kwargs) -> Instance:
+    """An instance of the FMU at `fmu` for the FMI version the caller chooses (2 or 3; None: the
+    FMU's own, or 2 for the default FMU; not yet instantiated: use it as a context manager, or call
+    its state methods). `fmu` None is the vehicle FMU of that version's build. kwargs as Instance."""
+    key = fmi_version_for(fmu, fmi_version)
     return INSTANCE_CLASSES[key](resolve(fmu, key), start_values, **kwargs)
 
 

@@ -6,14 +6,14 @@ from typing import Iterable, Mapping
 
 import numpy as np
 
-from .fmu import default_outputs, fmi_version_key, resolve, variable_map
+from .fmu import default_outputs, fmi_version_for, resolve, variable_map
 from .stream import iter_blocks
 
 
 def simulate(speed_kmh: float = 250.0, duration: float = 60.0, output_interval: float = 0.01,
              start_values: Mapping[str, float] | None = None, outputs: Iterable[str] | None = None,
              fmu: Path | str | None = None, progress: bool | None = None,
-             input=None, fmi_version: int | str = 2) -> np.ndarray:
+             input=None, fmi_version: int | str | None = None) -> np.ndarray:
     """Run the vehicle FMU on the paper's straight rigid track (or with `input` rail motion).
 
     speed_kmh: service speed v-bar in km/h (overrides any ``v`` in start_values, which is m/s).
@@ -24,7 +24,8 @@ def simulate(speed_kmh: float = 250.0, duration: float = 60.0, output_interval: 
     input: rail motion signals as fmpy takes them (a structured array with 'time' and input names).
     progress: show a progress bar (default: when the run is longer than 5 s simulated).
     fmi_version: 2 (build/RailVehicle.fmu) or 3 (build/fmi3/RailVehicle.fmu, the same model as an
-    FMI 3.0 FMU; the same names, q[k] being element k of its array q, and the same numbers).
+    FMI 3.0 FMU; the same names, q[k] being element k of its array q, and the same numbers);
+    None (default): the version of `fmu`, or 2 without one.
     Returns a numpy structured array with a 'time' field (s) and one field per output (float64,
     int32 for Integer outputs). Raises ValueError for bad arguments and SimulationError when the
     FMU fails (its message carries the FMU's last log lines).
@@ -32,7 +33,7 @@ def simulate(speed_kmh: float = 250.0, duration: float = 60.0, output_interval: 
     The FMU is stepped by railfmu.core.stream.iter_blocks, which reads the outputs straight into
     preallocated blocks (several times cheaper per sample than fmpy's simulate_fmu recorder; the
     same samples)."""
-    version = fmi_version_key(fmi_version)
+    version = fmi_version_for(fmu, fmi_version)
     path = resolve(fmu, version)
     names = list(outputs) if outputs is not None else default_outputs(path)
     byname = variable_map(path)

@@ -22,7 +22,7 @@ import numpy as np
 from fmpy.simulation import Input
 
 from .errors import SimulationError
-from .fmu import default_outputs, fmi_version_key, resolve
+from .fmu import default_outputs, fmi_version_for, resolve
 from .instance import open_instance
 from .results import CSV_FORMAT
 from .units import KMH
@@ -32,11 +32,11 @@ from .validation import non_negative, positive_int, whole_steps
 def iter_blocks(speed_kmh: float = 250.0, duration: float = 60.0, output_interval: float = 0.01,
                 start_values: Mapping[str, float] | None = None, outputs: Iterable[str] | None = None,
                 fmu: Path | str | None = None, input: np.ndarray | None = None,
-                block_rows: int = 1024, fmi_version: int | str = "2.0") -> Iterator[np.ndarray]:
+                block_rows: int = 1024, fmi_version: int | str | None = None) -> Iterator[np.ndarray]:
     """Run the vehicle FMU and yield its samples in blocks of at most `block_rows` rows.
 
     Arguments as railfmu.simulate (speed in km/h, times in s, SI start values, the FMI version
-    of the FMU, 2 or 3). Each block is a
+    of the FMU, 2 or 3, None for that of `fmu`). Each block is a
     float64 array of shape (rows, 1 + len(outputs)): column 0 is time (s), then the outputs in
     the given order (Integer and Boolean outputs as numbers). The first block starts at t = 0.
     The block is a fresh array each time (the caller may keep it). Raises ValueError
@@ -45,7 +45,7 @@ def iter_blocks(speed_kmh: float = 250.0, duration: float = 60.0, output_interva
     speed = non_negative("speed_kmh", speed_kmh, "km/h")
     steps = whole_steps(duration, output_interval)
     positive_int("block_rows", block_rows)
-    version = fmi_version_key(fmi_version)
+    version = fmi_version_for(fmu, fmi_version)
     path = resolve(fmu, version)
     names = list(outputs) if outputs is not None else default_outputs(path)
     inst = open_instance(path, {**dict(start_values or {}), "v": speed / KMH}, fmi_version=version,
@@ -85,7 +85,7 @@ def simulate_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float 
                     output_interval: float = 0.01, start_values: Mapping[str, float] | None = None,
                     outputs: Iterable[str] | None = None, fmu: Path | str | None = None,
                     input: np.ndarray | None = None, block_rows: int = 1024,
-                    fmi_version: int | str = "2.0") -> Path:
+                    fmi_version: int | str | None = None) -> Path:
     """Run the vehicle FMU and write its samples to the CSV file `path` as the run goes.
 
     Arguments as railfmu.simulate (km/h, s, SI). The file has a header line ``time,<outputs>``
@@ -94,7 +94,7 @@ def simulate_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float 
     On failure the rows finished so far stay in the file and SimulationError is raised.
     Returns the path."""
     path = Path(path)
-    names = list(outputs) if outputs is not None else default_outputs(resolve(fmu, fmi_version_key(fmi_version)))
+    names = list(outputs) if outputs is not None else default_outputs(resolve(fmu, fmi_version_for(fmu, fmi_version)))
     blocks = iter_blocks(speed_kmh, duration, output_interval, start_values, names, fmu, input, block_rows,
                          fmi_version)
     row = ",".join([CSV_FORMAT] * (1 + len(names))) + "\n"
