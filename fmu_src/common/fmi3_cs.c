@@ -14,7 +14,7 @@
 #include <string.h>
 
 /* ---- one mask per function: the states in which the FMI 3.0 standard's Co-Simulation state
- * machine (section 4.2) allows the call. Configuration Mode, Reconfiguration Mode, Event Mode,
+ * machine allows the call (tests/test_fmi3.py transcribes it independently). Configuration Mode, Reconfiguration Mode, Event Mode,
  * Clock Activation Mode and Intermediate Update Mode are never entered: there are no structural
  * parameters, hasEventMode = false (eventModeUsed is refused), no clocks and
  * providesIntermediateUpdate = false; functions allowed only there get the empty mask. In FMI 3

@@ -218,7 +218,9 @@ def model_description(root, scalars, vars3, ident: str) -> str:
              "(the single source of truth): do not edit. -->",
              '<fmiModelDescription fmiVersion="3.0" ' + " ".join(f"{k}={quoteattr(v)}" for k, v in head.items())
              + f" instantiationToken={quoteattr(root.get('guid'))}>"]
-    bool_attr = lambda k: cs.get(k, "false")  # noqa: E731
+
+    def bool_attr(k: str) -> str:
+        return cs.get(k, "false")
     lines.append(f'  <CoSimulation modelIdentifier="{ident}" needsExecutionTool="{bool_attr("needsExecutionTool")}" '
                  f'canBeInstantiatedOnlyOncePerProcess="{bool_attr("canBeInstantiatedOnlyOncePerProcess")}" '
                  f'canGetAndSetFMUState="{bool_attr("canGetAndSetFMUstate")}" '
