@@ -51,9 +51,11 @@ LDFLAGS_DLL := -shared -static-libgcc -s -Wl,--no-insert-timestamp
 # the checkout's own package wins over any installed copy
 export PYTHONPATH := $(CURDIR)/python$(if $(PYTHONPATH),:$(PYTHONPATH))
 
-COMMON_SRC := fmu_src/common/fmi2_cs.c
+# the version-neutral wrapper core and the FMI 2.0 layer (the FMI 3.0 layer: FMI3_SRC below)
+CORE_SRC   := fmu_src/common/fmu_core.c
+COMMON_SRC := $(CORE_SRC) fmu_src/common/fmi2_cs.c
 MODEL_DOC  := docs/model.md
-COMMON_HDR := fmu_src/common/fmu_model.h fmu_src/common/fmu_vars.h fmu_src/common/portable_math.h
+COMMON_HDR := fmu_src/common/fmu_core.h fmu_src/common/fmu_model.h fmu_src/common/fmu_vars.h fmu_src/common/portable_math.h
 
 # ---- the FMUs: identifier, model description, model directory, model sources ----
 RailVehicle_MD  := modelDescription.xml
@@ -140,6 +142,42 @@ $(2)/$(1)/$(1).dll: $$($(1)_SRC) $$($(1)_HDR) $(COMMON_SRC) $(COMMON_HDR) $(2)/g
 	$(WIN_CC) $$(CFLAGS_DLL) -I$(2)/gen/$(1) -I$$($(1)_DIR) -Ifmu_src/common -I$$(FMI_HEADERS) \
 	    $(LDFLAGS_DLL) -o $$@ $(COMMON_SRC) $$($(1)_SRC) -lm
 endef
+# ---- the FMI 3.0 FMUs (README.md, "FMI 3.0"): the same model sources and core with the FMI 3.0 layer, the
+# interface generated from the FMI 2.0 model description (fmu_src/tools/gen_fmi3.py). $(1) identifier, $(2) the
+# build dir (its gen/ holds model_vars.h and the kernel), $(3) extra CFLAGS, $(4) the win64 DLL or nothing
+FMI3_SRC := $(CORE_SRC) fmu_src/common/fmi3_cs.c
+GEN_FMI3 := fmu_src/tools/gen_fmi3.py
+define FMU3_template
+$(2)/fmi3/gen/$(1)/modelDescription.xml: $$($(1)_MD) $(GEN_FMI3) | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	$(PYTHON) $(GEN_FMI3) md $$($(1)_MD) $$@ $(1)
+$(2)/fmi3/gen/$(1)/buildDescription.xml: $$($(1)_MD) $(GEN_FMI3) | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	$(PYTHON) $(GEN_FMI3) build $$($(1)_MD) $$@ $(1)
+$(2)/fmi3/gen/$(1)/model_vars3.h: $$($(1)_MD) $(GEN_FMI3) | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	$(PYTHON) $(GEN_FMI3) header $$($(1)_MD) $$@ $(1)
+
+$(2)/fmi3/$(1)/$(1).so: $$($(1)_SRC) $$($(1)_HDR) $(FMI3_SRC) $(COMMON_HDR) $(2)/gen/$(1)/model_vars.h $$(call $(1)_GEN,$(2)) \
+    $(2)/fmi3/gen/$(1)/model_vars3.h $(2)/build-flags
+	@mkdir -p $$(@D)
+	$$(CC) $$(CFLAGS_FMU) $(3) -I$(2)/fmi3/gen/$(1) -I$(2)/gen/$(1) -I$$($(1)_DIR) -Ifmu_src/common -I$$(FMI_HEADERS) \
+	    -shared -o $$@ $(FMI3_SRC) $$($(1)_SRC) -lm
+
+$(2)/fmi3/$(1).fmu: $(2)/fmi3/$(1)/$(1).so $(4) $(2)/fmi3/gen/$(1)/modelDescription.xml $(2)/fmi3/gen/$(1)/buildDescription.xml \
+    $(2)/gen/$(1)/index.html fmu_src/tools/pack_fmu.py
+	$(PYTHON) fmu_src/tools/pack_fmu.py $$@ $(1) $(2)/fmi3/gen/$(1)/modelDescription.xml $(2)/fmi3/$(1)/$(1).so \
+	    --fmi3 $(if $(4),--win64=$(4)) --doc=$(2)/gen/$(1)/index.html --build-description=$(2)/fmi3/gen/$(1)/buildDescription.xml \
+	    $(FMI3_SRC) $(COMMON_HDR) $$($(1)_SRC) $$($(1)_HDR) $(2)/gen/$(1)/model_vars.h $(2)/fmi3/gen/$(1)/model_vars3.h \
+	    $$(call $(1)_GEN,$(2))
+endef
+define DLL3_template
+$(2)/fmi3/$(1)/$(1).dll: $$($(1)_SRC) $$($(1)_HDR) $(FMI3_SRC) $(COMMON_HDR) $(2)/gen/$(1)/model_vars.h $$(call $(1)_GEN,$(2)) \
+    $(2)/fmi3/gen/$(1)/model_vars3.h | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	$(WIN_CC) $$(CFLAGS_DLL) -I$(2)/fmi3/gen/$(1) -I$(2)/gen/$(1) -I$$($(1)_DIR) -Ifmu_src/common -I$$(FMI_HEADERS) \
+	    $(LDFLAGS_DLL) -o $$@ $(FMI3_SRC) $$($(1)_SRC) -lm
+endef
 # the vehicle's step kernel (fmu_src/tools/gen_kernel.c): newmark.c's sparse products unrolled for
 # the sparsity pattern of the vehicle's matrices; the tool itself builds newmark.c without it
 define KERNEL_template
@@ -154,12 +192,15 @@ $(eval $(call FLAGS_template,$(BUILD),))
 ifeq ($(WIN64),1)
 $(foreach f,$(FMUS),$(eval $(call FMU_template,$(f),$(BUILD),,$(BUILD)/$(f)/$(f).dll)))
 $(foreach f,$(FMUS),$(eval $(call DLL_template,$(f),$(BUILD))))
+$(foreach f,$(FMUS),$(eval $(call FMU3_template,$(f),$(BUILD),,$(BUILD)/fmi3/$(f)/$(f).dll)))
+$(foreach f,$(FMUS),$(eval $(call DLL3_template,$(f),$(BUILD))))
 else
 $(foreach f,$(FMUS),$(eval $(call FMU_template,$(f),$(BUILD),)))
+$(foreach f,$(FMUS),$(eval $(call FMU3_template,$(f),$(BUILD),)))
 endif
 $(eval $(call KERNEL_template,$(BUILD)))
 
-fmus: $(DEPS_STAMP) $(foreach f,$(FMUS),$(BUILD)/$(f).fmu) $(BUILD)/cosim/cosim_loop.so
+fmus: $(DEPS_STAMP) $(foreach f,$(FMUS),$(BUILD)/$(f).fmu $(BUILD)/fmi3/$(f).fmu) $(BUILD)/cosim/cosim_loop.so
 
 # the co-simulation master's compiled loop (README.md, "The compiled co-simulation loop"), loaded
 # by railfmu.cosim with ctypes from beside the FMUs; $(1) output dir, $(2) extra CFLAGS
@@ -247,14 +288,15 @@ SAN_CFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-f
 $(eval $(call FLAGS_template,$(SAN),$$(SAN_CFLAGS)))
 $(foreach f,$(FMUS),$(eval $(call FMU_template,$(f),$(SAN),$$(SAN_CFLAGS))))
 $(eval $(call KERNEL_template,$(SAN)))
+$(foreach f,$(FMUS),$(eval $(call FMU3_template,$(f),$(SAN),$$(SAN_CFLAGS))))
 $(SAN)/tests/fmi_driver: $(DRIVER_SRC) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CWARN) $(SAN_CFLAGS) $(FPCONTRACT) -I$(FMI_HEADERS) -o $@ $< $(DRIVER_LIBS)
 $(eval $(call COSIM_template,$(SAN),$$(SAN_CFLAGS)))
-test-sanitize: $(DEPS_STAMP) $(foreach f,$(FMUS),$(SAN)/$(f).fmu) $(SAN)/tests/fmi_driver $(SAN)/cosim/cosim_loop.so
+test-sanitize: $(DEPS_STAMP) $(foreach f,$(FMUS),$(SAN)/$(f).fmu $(SAN)/fmi3/$(f).fmu) $(SAN)/tests/fmi_driver $(SAN)/cosim/cosim_loop.so
 	RAILFMU_FMU_DIR=$(SAN) RAILFMU_SANITIZE=1 LD_PRELOAD="$$($(CC) -print-file-name=libasan.so)" \
 	ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-	    $(PYTHON) -m pytest -q -p no:cacheprovider tests/test_fmi_conformance.py tests/test_compiled_loop.py
+	    $(PYTHON) -m pytest -q -p no:cacheprovider tests/test_fmi_conformance.py tests/test_fmi3.py tests/test_compiled_loop.py
 
 # libFuzzer: one target per FMU, linked with its sources; FUZZ_TIME seconds in all (split evenly)
 FUZZ_TIME   ?= 60
@@ -281,9 +323,25 @@ $(BUILD)/fuzz/$(1)/fuzz_fmi: tests/c/fuzz_fmi.c $$($(1)_SRC) $$($(1)_HDR) $(COMM
 	    -o $$@ tests/c/fuzz_fmi.c $(COMMON_SRC) $$($(1)_SRC) -lm
 endef
 $(foreach f,$(FMUS),$(eval $(call FUZZ_template,$(f))))
-fuzz: $(foreach f,$(FMUS),$(BUILD)/fuzz/$(f)/fuzz_fmi)
-	@each=$$(( $(FUZZ_TIME) / $(words $(FMUS)) )); [ $$each -ge 1 ] || each=1; \
-	for f in $(FMUS); do \
+# the FMI 3.0 layer: tests/c/fuzz_fmi3.c, one target per FMU (FUZZ3_CC, FUZZ3_CFLAGS: the fixed
+# programs of its main() with gcc, for valgrind)
+define FUZZ3_template
+$(BUILD)/fuzz/fmi3-$(1)/fuzz_fmi: tests/c/fuzz_fmi3.c $$($(1)_SRC) $$($(1)_HDR) $(FMI3_SRC) $(COMMON_HDR) $(BUILD)/gen/$(1)/model_vars.h \
+    $(BUILD)/fmi3/gen/$(1)/model_vars3.h $$(call $(1)_GEN,$(BUILD)) | $(FUZZ_STAMP)
+	@mkdir -p $$(@D)
+	$$(FUZZ_CC) $$(CWARN) $$(FUZZ_CFLAGS) $$(FPCONTRACT) -I$(BUILD)/fmi3/gen/$(1) -I$(BUILD)/gen/$(1) -I$$($(1)_DIR) -Ifmu_src/common \
+	    -I$$(FMI_HEADERS) -o $$@ tests/c/fuzz_fmi3.c $(FMI3_SRC) $$($(1)_SRC) -lm
+$(BUILD)/tests/fmi3-$(1)-check: tests/c/fuzz_fmi3.c $$($(1)_SRC) $$($(1)_HDR) $(FMI3_SRC) $(COMMON_HDR) $(BUILD)/gen/$(1)/model_vars.h \
+    $(BUILD)/fmi3/gen/$(1)/model_vars3.h $$(call $(1)_GEN,$(BUILD)) | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	$$(CC) $$(CWARN) -O1 -g $$(FPCONTRACT) -DFUZZ3_MAIN -I$(BUILD)/fmi3/gen/$(1) -I$(BUILD)/gen/$(1) -I$$($(1)_DIR) \
+	    -Ifmu_src/common -I$$(FMI_HEADERS) -o $$@ tests/c/fuzz_fmi3.c $(FMI3_SRC) $$($(1)_SRC) -lm
+endef
+$(foreach f,$(FMUS),$(eval $(call FUZZ3_template,$(f))))
+FUZZ_TARGETS := $(FMUS) $(addprefix fmi3-,$(FMUS))
+fuzz: $(foreach f,$(FMUS),$(BUILD)/fuzz/$(f)/fuzz_fmi $(BUILD)/fuzz/fmi3-$(f)/fuzz_fmi)
+	@each=$$(( $(FUZZ_TIME) / $(words $(FUZZ_TARGETS)) )); [ $$each -ge 1 ] || each=1; \
+	for f in $(FUZZ_TARGETS); do \
 	  d=$(BUILD)/fuzz/$$f; mkdir -p $$d/corpus; \
 	  echo "fuzz: $$f for $$each s"; \
 	  $$d/fuzz_fmi -max_total_time=$$each -timeout=20 -rss_limit_mb=2048 -max_len=4096 \
@@ -298,7 +356,13 @@ VALGRIND_OPTS := --error-exitcode=99 --leak-check=full --show-leak-kinds=definit
 deps-valgrind:
 	@command -v valgrind >/dev/null 2>&1 || { apt-get update -qq && \
 	  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends valgrind; }
-valgrind: deps-valgrind fmus $(BUILD)/tests/fmi_driver_vg
+valgrind: deps-valgrind fmus $(BUILD)/tests/fmi_driver_vg $(foreach f,$(FMUS),$(BUILD)/tests/fmi3-$(f)-check)
+	@for f in $(FMUS); do \
+	  echo "valgrind: $$f FMI 3.0 (tests/c/fuzz_fmi3.c, fixed programs)"; \
+	  valgrind $(VALGRIND_OPTS) --log-file=$(BUILD)/tests/$$f.fmi3.valgrind $(BUILD)/tests/fmi3-$$f-check \
+	    || { cat $(BUILD)/tests/$$f.fmi3.valgrind; exit 1; }; \
+	  grep -E "ERROR SUMMARY|in use at exit|definitely lost" $(BUILD)/tests/$$f.fmi3.valgrind | sed 's/^==[0-9]*== /  /'; \
+	done
 	@for f in $(FMUS); do \
 	  $(PYTHON) tests/c/fmu_plan.py $(BUILD)/$$f.fmu $(BUILD)/tests/$$f.plan || exit 1; \
 	  for cmd in run state callbacks; do \

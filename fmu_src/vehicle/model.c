@@ -44,23 +44,23 @@ static void rail_and_safety(fmu_instance *in, double h, double t)
             if (lifted == d->lifted[j][i] && over == d->overstressed[j][i]) continue;
             if (lifted != d->lifted[j][i]) {
                 if (lifted)
-                    fmu_log(in, fmi2Warning, FMU_LOG_WARNING,
+                    fmu_log(in, FMU_WARNING, FMU_LOG_WARNING,
                             "t = %.6f s: wheel %d of wheelset %d lifts: vertical wheel load Q = %.0f N < 0 (the paper's "
                             "model assumes a wheel never leaves the rail; results are outside it while Q < 0)",
                             t, i + 1, j + 1, P[j][i]);
                 else
-                    fmu_log(in, fmi2OK, FMU_LOG_EVENTS, "t = %.6f s: wheel %d of wheelset %d is loaded again", t, i + 1,
+                    fmu_log(in, FMU_OK, FMU_LOG_EVENTS, "t = %.6f s: wheel %d of wheelset %d is loaded again", t, i + 1,
                             j + 1);
             }
             if (over != d->overstressed[j][i]) {
                 if (over)
-                    fmu_log(in, fmi2Warning, FMU_LOG_WARNING,
+                    fmu_log(in, FMU_WARNING, FMU_LOG_WARNING,
                             "t = %.6f s: flange force P_h%d = %.0f N of wheelset %d: shear stress P_h/(c_0 h_0) = %.0f MPa "
                             "> tau_max = %.0f MPa, beyond the linear elastic flange of eq. 7 (a lateral rail "
                             "stiffness k_r in series softens the impact)", t, i + 1, Ph[j][i], j + 1,
                             Ph[j][i] / d->m.A_f * 1e-6, tau_max * 1e-6);
                 else
-                    fmu_log(in, fmi2OK, FMU_LOG_EVENTS, "t = %.6f s: flange shear stress of wheel %d of wheelset %d "
+                    fmu_log(in, FMU_OK, FMU_LOG_EVENTS, "t = %.6f s: flange shear stress of wheel %d of wheelset %d "
                             "below tau_max again", t, i + 1, j + 1);
             }
             d->lifted[j][i] = lifted;
@@ -156,7 +156,7 @@ static void update_outputs(fmu_instance *in)
     val[VR_time] = in->s.time;
 }
 
-fmi2Status model_initialize(fmu_instance *in)
+fmu_status model_initialize(fmu_instance *in)
 {
     ModelData *d = &in->s.d;
     double q0[RV_NDOF], qd0[RV_NDOF];
@@ -170,28 +170,28 @@ fmi2Status model_initialize(fmu_instance *in)
     const int ndep = rv_force_dependencies(&d->m, dep);
     if (nm_init(&d->s, RV_NDOF, RV_NF, d->m.Bdiag, d->m.C, d->m.K, dep, ndep) != 0 ||
         nm_set_step(&d->s, in->s.val[VR_h]) != 0) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "effective stiffness is not positive definite for h = %g", in->s.val[VR_h]);
-        return fmi2Error;
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "effective stiffness is not positive definite for h = %g", in->s.val[VR_h]);
+        return FMU_ERROR;
     }
     const double tol = in->s.val[VR_tolerance], hmin = in->s.val[VR_hMin];
     if (tol > 0.0 && hmin > in->s.val[VR_h]) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "hMin = %g must not exceed h = %g (with tolerance = %g)", hmin,
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "hMin = %g must not exceed h = %g (with tolerance = %g)", hmin,
                 in->s.val[VR_h], tol);
-        return fmi2Error;
+        return FMU_ERROR;
     }
     if (tol > 0.0) {
         if (nm_adapt_init(&d->a, &d->s, tol, in->s.val[VR_h], hmin) != 0) {
-            fmu_log(in, fmi2Error, FMU_LOG_ERROR, "effective stiffness is not positive definite for a step "
+            fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "effective stiffness is not positive definite for a step "
                     "between hMin = %g and h = %g", hmin, in->s.val[VR_h]);
-            return fmi2Error;
+            return FMU_ERROR;
         }
         int nk = 0;
         for (int k = 0; k <= d->a.kmax; k++) nk += d->a.pool[k].kernel;
-        fmu_log(in, fmi2OK, FMU_LOG_ALL, "adaptive step: tolerance = %g, steps h/2^k from %g s to %g s (%d levels, "
+        fmu_log(in, FMU_OK, FMU_LOG_ALL, "adaptive step: tolerance = %g, steps h/2^k from %g s to %g s (%d levels, "
                 "%d of them on the generated kernel)", tol, in->s.val[VR_h], ldexp(in->s.val[VR_h], -d->a.kmax),
                 d->a.kmax + 1, nk);
     }
-    fmu_log(in, fmi2OK, FMU_LOG_ALL, "stepper: %s", d->s.kernel ? "the kernel generated for the matrices' sparsity pattern"
+    fmu_log(in, FMU_OK, FMU_LOG_ALL, "stepper: %s", d->s.kernel ? "the kernel generated for the matrices' sparsity pattern"
             : "generic sparse loops (the matrices do not fit the generated kernel's pattern; same results, slower)");
     for (int i = 0; i < RV_NDOF; i++) {
         q0[i] = in->s.val[VR_q_start(i + 1)];
@@ -207,25 +207,25 @@ fmi2Status model_initialize(fmu_instance *in)
             if (!(fabs(q0[i]) <= fabs(q0[iq]))) iq = i;
             if (!(fabs(qd0[i]) <= fabs(qd0[iv]))) iv = i;
         }
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR,
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR,
                 "initial accelerations are not finite (largest initial values q_start[%d] = %g, qd_start[%d] = %g)",
                 iq + 1, q0[iq], iv + 1, qd0[iv]);
-        return fmi2Error;
+        return FMU_ERROR;
     }
     for (int j = 0; j < RV_NW; j++) d->in_contact[j] = fabs(q0[2 * j] - d->rail[j].y) > d->p.d;
     rail_and_safety(in, 0.0, 0.0);
     update_outputs(in);
-    return fmi2OK;
+    return FMU_OK;
 }
 
-fmi2Status model_tunables_changed(fmu_instance *in)
+fmu_status model_tunables_changed(fmu_instance *in)
 {
     ModelData *d = &in->s.d;
     read_params(in->s.val, &d->p); /* fixed ones cannot have changed: the wrapper refuses them */
     d->eps = in->s.val[VR_epsilon];
     d->max_iterations = (int)in->s.val[VR_maxIterations];
     update_outputs(in);
-    return fmi2OK;
+    return FMU_OK;
 }
 
 /* The wheel-rail outputs (loads, flange and friction forces, railFy, railFz) are functions of
@@ -277,7 +277,7 @@ static void track_contacts(fmu_instance *in, double t, int events)
     for (int j = 0; j < RV_NW; j++) {
         const int c = fabs(d->s.q[2 * j] - d->rail[j].y) > d->p.d;
         if (events && c != d->in_contact[j])
-            fmu_log(in, fmi2OK, FMU_LOG_EVENTS, "t = %.6f s: flange contact of wheelset %d %s", t, j + 1,
+            fmu_log(in, FMU_OK, FMU_LOG_EVENTS, "t = %.6f s: flange contact of wheelset %d %s", t, j + 1,
                     c ? "begins" : "ends");
         d->in_contact[j] = c;
     }
@@ -295,14 +295,14 @@ static void adapt_accepted(void *ctx, double tau)
 }
 
 /* fmi2DoStep with tolerance > 0: controlled steps (newmark.h, docs/model.md "Adaptive step") */
-static fmi2Status adaptive_do_step(fmu_instance *in, double H)
+static fmu_status adaptive_do_step(fmu_instance *in, double H)
 {
     ModelData *d = &in->s.d;
     const double t0 = in->s.time, hg = ldexp(d->a.hmax, -d->a.kmax);
     if (H / hg > 1e12) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "communicationStepSize = %g needs more than 1e12 steps of h/2^%d = %g",
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "communicationStepSize = %g needs more than 1e12 steps of h/2^%d = %g",
                 H, d->a.kmax, hg);
-        return fmi2Error;
+        return FMU_ERROR;
     }
     adapt_ctx c = {in, inputs_move(in->s.input_der) ? in->s.input_der : NULL, t0, 0.0,
                    fmu_log_enabled(in, FMU_LOG_EVENTS)};
@@ -316,18 +316,18 @@ static fmi2Status adaptive_do_step(fmu_instance *in, double H)
         in->s.last_successful_time = in->s.time;
         if (c.der) read_inputs_at(d, in->s.val, c.der, done); /* the rail of the last good state */
         update_outputs(in);
-        fmu_log(in, fmi2Discard, FMU_LOG_ERROR,
+        fmu_log(in, FMU_DISCARD, FMU_LOG_ERROR,
                 "fmi2DoStep: %s at t = %.9g s (v = %g m/s, step %g s, the smallest hMin allows; epsilon = %g N, "
                 "maxIterations = %d); state kept at the last successful time %.9g s",
                 step_error(rc), in->s.time, d->p.v, d->s.h, d->eps, d->max_iterations, in->s.time);
-        return fmi2Discard;
+        return FMU_DISCARD;
     }
     in->s.time = t0 + H;
     update_outputs(in);
-    return fmi2OK;
+    return FMU_OK;
 }
 
-fmi2Status model_do_step(fmu_instance *in, double H)
+fmu_status model_do_step(fmu_instance *in, double H)
 {
     ModelData *d = &in->s.d;
     if (d->a.tol > 0.0) return adaptive_do_step(in, H);
@@ -337,8 +337,8 @@ fmi2Status model_do_step(fmu_instance *in, double H)
     double nsub = ceil(H / h * (1.0 - 1e-12));
     if (nsub < 1.0) nsub = 1.0;
     if (nsub > 1e9) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "communicationStepSize = %g needs more than 1e9 steps of h = %g", H, h);
-        return fmi2Error;
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "communicationStepSize = %g needs more than 1e9 steps of h = %g", H, h);
+        return FMU_ERROR;
     }
     const long n = (long)nsub;
     const double hs = H / (double)n;
@@ -347,8 +347,8 @@ fmi2Status model_do_step(fmu_instance *in, double H)
     const int form = hs < 0.5 * h ? NM_ACCELERATION : NM_DISPLACEMENT;
     if ((fabs(hs - d->s.h) > 1e-12 * hs || form != d->s.form) &&
         (form == NM_ACCELERATION ? nm_set_short_step(&d->s, hs) : nm_set_step(&d->s, hs)) != 0) {
-        fmu_log(in, fmi2Error, FMU_LOG_ERROR, "effective stiffness is not positive definite for step %g", hs);
-        return fmi2Error;
+        fmu_log(in, FMU_ERROR, FMU_LOG_ERROR, "effective stiffness is not positive definite for step %g", hs);
+        return FMU_ERROR;
     }
     /* inputs held over the step, or (with input derivatives) each sub-step solved with the rail
      * at its end, u(t) + u'(t) tau: Newmark's equilibrium is at t_n + h */
@@ -365,11 +365,11 @@ fmi2Status model_do_step(fmu_instance *in, double H)
             in->s.last_successful_time = in->s.time;
             if (der) read_inputs_at(d, in->s.val, der, (double)k * hs); /* the rail of the last good state */
             update_outputs(in);
-            fmu_log(in, fmi2Discard, FMU_LOG_ERROR,
+            fmu_log(in, FMU_DISCARD, FMU_LOG_ERROR,
                     "fmi2DoStep: %s at t = %.9g s (v = %g m/s, h = %g s, epsilon = %g N, maxIterations = %d); "
                     "state kept at the last successful time %.9g s",
                     step_error(rc), t0 + (double)(k + 1) * hs, d->p.v, hs, d->eps, d->max_iterations, in->s.time);
-            return fmi2Discard;
+            return FMU_DISCARD;
         }
         d->distance += d->p.v * hs;
         rail_and_safety(in, hs, t0 + (double)(k + 1) * hs);
@@ -377,11 +377,11 @@ fmi2Status model_do_step(fmu_instance *in, double H)
     }
     in->s.time = t0 + H;
     update_outputs(in);
-    return fmi2OK;
+    return FMU_OK;
 }
 
 /* Every input is a rail quantity under a wheelset, interpolated over a step. */
-const char *model_input_derivative_refusal(fmi2ValueReference vr)
+const char *model_input_derivative_refusal(fmu_vr vr)
 {
     (void)vr;
     return NULL;
@@ -392,7 +392,7 @@ const char *model_input_derivative_refusal(fmi2ValueReference vr)
  * derivatives say. Not provided: qdd (Newmark's average acceleration carries no third
  * derivative), the Coulomb friction forces and railFy (their slip saturates at lambda and the
  * flange contact switches), meanIterations. */
-int model_output_derivatives(fmu_instance *in, const fmi2ValueReference vr[], size_t nvr, double value[])
+int model_output_derivatives(fmu_instance *in, const fmu_vr vr[], size_t nvr, double value[])
 {
     const ModelData *d = &in->s.d;
     double der[N_VARS];
@@ -451,8 +451,8 @@ int model_state_valid(const ModelData *d)
  * `val` holds one value per value reference (e.g. the start values with overrides). Fills B
  * (diagonal, 23), K, C, Kw, Cw (23 x 23 row-major) from the same code the FMU steps with.
  * Returns 0, or 1 + the value reference of a parameter that must be > 0 and is not. */
-FMI2_Export int railfmu_linear_system(const double *val, double *Bdiag, double *K, double *C, double *Kw, double *Cw);
-FMI2_Export int railfmu_linear_system(const double *val, double *Bdiag, double *K, double *C, double *Kw, double *Cw)
+FMU_EXPORT int railfmu_linear_system(const double *val, double *Bdiag, double *K, double *C, double *Kw, double *Cw);
+FMU_EXPORT int railfmu_linear_system(const double *val, double *Bdiag, double *K, double *C, double *Kw, double *Cw)
 {
     rv_params p;
     rv_model m;
@@ -467,5 +467,5 @@ FMI2_Export int railfmu_linear_system(const double *val, double *Bdiag, double *
     return 0;
 }
 
-FMI2_Export int railfmu_n_vars(void);
-FMI2_Export int railfmu_n_vars(void) { return N_VARS; }
+FMU_EXPORT int railfmu_n_vars(void);
+FMU_EXPORT int railfmu_n_vars(void) { return N_VARS; }

@@ -77,18 +77,22 @@ def write_units(csv: Path | str, names: Sequence[str], fmu: Path | str | None = 
 def run_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float = 60.0, output_interval: float = 0.01,
                start_values: Mapping[str, float] | None = None, *, window: float = 10.0,
                outputs: Sequence[str] | None = None, fmu: Path | str | None = None,
-               keep_points: int = 20000, block_rows: int = 1024, progress: bool = False) -> StreamedRun:
+               keep_points: int = 20000, block_rows: int = 1024, progress: bool = False,
+               fmi_version: int | None = None) -> StreamedRun:
     """Run the vehicle FMU on the paper's straight rigid track, writing every sample to the CSV
     file `path` as it comes (header ``time,<outputs>``, SI units; the units in NAME_units.csv),
     and summarise the run as metrics.summarize does (window: the summarised last part, s).
 
     speed_kmh: service speed, km/h. duration, output_interval: s. start_values: SI, by name.
     outputs: default every output of the FMU (qdd included). keep_points: most rows of the
-    history kept for a figure. On failure (SimulationError) or interruption the rows finished so
+    history kept for a figure. fmi_version: 2 or 3, the FMI version of the FMU to run (None: that
+    of `fmu`, or the FMI 2.0 build). On failure (SimulationError) or interruption the rows finished so
     far stay in the file and the exception propagates."""
     path = Path(path)
-    fmu_path = resolve(fmu)
-    names = list(outputs) if outputs is not None else all_outputs(fmu_path)
+    fmu_path = resolve(fmu, 2 if fmi_version is None else fmi_version)
+    # the scalar names and units: the FMI 2.0 description's (the FMI 3.0 FMU's arrays are read by them)
+    described = resolve(fmu)
+    names = list(outputs) if outputs is not None else all_outputs(described)
     missing = [n for n in HISTORY + ("q[1]",) if n not in names]
     if missing:
         raise ValueError(f"outputs: a run's summary and figure need {', '.join(dict.fromkeys(missing))}")
@@ -106,7 +110,7 @@ def run_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float = 60.
     tail: list[np.ndarray] = []
     hist: list[np.ndarray] = []
     max_q1, flange, written = 0.0, False, 0
-    units = write_units(path, names, fmu_path)
+    units = write_units(path, names, described)
     row = ",".join([CSV_FORMAT] * (1 + len(names))) + "\n"
     bar = None
     if progress:
@@ -117,7 +121,7 @@ def run_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float = 60.
         with open(path, "w") as f:
             f.write(",".join(["time"] + names) + "\n")
             for block in iter_blocks(speed_kmh, duration, output_interval, start_values, names, fmu_path,
-                                     block_rows=block_rows):
+                                     block_rows=block_rows, fmi_version=fmi_version):
                 f.write("".join(row % tuple(r) for r in block.tolist()))
                 f.flush()
                 first = (-written) % stride

@@ -17,16 +17,16 @@ def cmd_run(args: argparse.Namespace) -> int:
     sv = parse_set(args.set, reserved=SPEED_IS_AN_OPTION)
     with output_dir(args.out) as out:
         r = run_to_csv(out / "outputs.csv", args.speed, args.duration, args.output_interval, sv,
-                       progress=progress_on(args))
+                       progress=progress_on(args), fmi_version=args.fmi)
         s = r.summary
         safety = wheel_safety([r.safety_record], sv)
         summary = dict(speed_kmh=args.speed, duration_s=args.duration, output_interval_s=args.output_interval,
-                       set=sv, **s, safety=safety)
+                       set=sv, fmi_version=f"{args.fmi}.0", **s, safety=safety)
         (out / "summary.json").write_text(json.dumps(summary, indent=2))
         title = f"{args.speed:g} km/h" + (f"; {set_text(sv)}" if sv else "")
         fig = time_histories(r.history, out / "time_histories.png", title=title,
                              clearance=model_parameter("d", sv))
-    print(f"speed                      {args.speed:g} km/h, {args.duration:g} s simulated"
+    print(f"speed                      {args.speed:g} km/h, {args.duration:g} s simulated (FMI {args.fmi}.0 FMU)"
           + (f" ({set_text(sv)})" if sv else ""))
     print(f"max |q1|                   {s['max_abs_q1_m'] * 1e3:.3f} mm (whole run)")
     print(f"max |q1|, rms q1           {s['max_abs_q1_window_m'] * 1e3:.3f} mm, {s['rms_q1_window_m'] * 1e3:.3f} mm "
@@ -53,4 +53,6 @@ def add_run_command(sub) -> None:
     r.add_argument("--set", action="append", metavar="NAME=VALUE",
                    help="parameter or start value, SI units (the speed: --speed)")
     add_progress(r)
+    r.add_argument("--fmi", type=int, choices=(2, 3), default=2,
+                   help="FMI version of the vehicle FMU: 2 (build/RailVehicle.fmu) or 3 (build/fmi3/)")
     r.set_defaults(func=cmd_run)
