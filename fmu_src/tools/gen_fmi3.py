@@ -287,7 +287,9 @@ def build_description(root, ident: str) -> str:
 
 
 def header(root, scalars, vars3, ident: str, src: str) -> str:
-    n = len(scalars)
+    # one row per FMI 2 value reference up to the largest, as the wrapper's table (gen_vr.py): a
+    # reference the description leaves unused has length 0 and no name, so FMI 3 refuses it too
+    n = max(s.vr for s in scalars) + 1
     length = [0] * n
     for v in vars3:
         length[v.vr] = len(v.elems)
