@@ -249,7 +249,7 @@ def report_data(duration: float, resumed: dict | None) -> report.ReportData:
         curve=curve, conclusions=report.conclusions(rows, 226.7, 0.0091),
         figures={n: Path(f"{n}.png") for n in names}, timing={"linear analysis": 12.0, "sweep": 0.1, "total": 50.0},
         settings=dict(duration=duration, dwell=60.0, up_dwell=120.0, step=10.0, fine=2.0, bottom=60.0, top=300.0,
-                      kick=Kick(), d=0.0091, params=params, overrides={}, guid="{x}", resumed=resumed))
+                      kick=Kick(), d=0.0091, params=params, overrides={}, guid="{x}", fmi_version="2.0", resumed=resumed))
 
 
 def test_report_text_after_a_resume_with_readable_cells():

@@ -183,7 +183,8 @@ def test_variables_added_to_the_fmi2_description_flow_through_the_generator(tmp_
     FMI 3 description and tables without any change to the generator."""
     root = etree.parse(str(FMI2_MD["RailVehicle"])).getroot()
     mv = root.find("ModelVariables")
-    n = len(mv.findall("ScalarVariable"))
+    pos = len(mv.findall("ScalarVariable"))      # ModelStructure indices count positions
+    n = max(int(v.get("valueReference")) for v in mv.findall("ScalarVariable")) + 1   # the next free reference
     added = [("extra.force", "output", "continuous", "Force", None)] + \
             [(f"extraGain[{k}]", "parameter", "tunable", "Factor", str(0.5 * k)) for k in range(1, 5)]
     for k, (nm, caus, var, dt, start) in enumerate(added):
@@ -193,7 +194,7 @@ def test_variables_added_to_the_fmi2_description_flow_through_the_generator(tmp_
         if start is not None:
             r.set("start", start)
     outs = root.find("ModelStructure").find("Outputs")
-    etree.SubElement(outs, "Unknown", index=str(n + 1), dependencies="")
+    etree.SubElement(outs, "Unknown", index=str(pos + 1), dependencies="")
     src = tmp_path / "modelDescription.xml"
     src.write_bytes(etree.tostring(root, xml_declaration=True, encoding="UTF-8"))
     for mode, out in (("md", "md3.xml"), ("header", "vars3.h"), ("build", "bd.xml")):
