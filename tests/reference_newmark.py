@@ -23,16 +23,16 @@ def simulate_reference(p: dict, v: float, duration: float, h: float = 1e-4, eps:
     F = rm.wheel_rail_forces(p, v, q, qd)
     qdd = np.linalg.solve(B, F - C @ qd - K @ q)          # eq. (26)
     F_prev = F.copy()
-    a0, a1, a2 = 4 / h ** 2, 2 / h, 4 / h
-    Keff_inv = np.linalg.inv(K + a1 * C + a0 * B)
+    four_over_h2, two_over_h, four_over_h = 4 / h ** 2, 2 / h, 4 / h
+    Keff_inv = np.linalg.inv(K + two_over_h * C + four_over_h2 * B)
     steps = int(round(duration / h))
     ts, Qs, Qds = [0.0], [q.copy()], [qd.copy()]
     for k in range(1, steps + 1):
-        rhs0 = B @ (a0 * q + a2 * qd + qdd) + C @ (a1 * q + qd)
+        rhs0 = B @ (four_over_h2 * q + four_over_h * qd + qdd) + C @ (two_over_h * q + qd)
         Fk = 2 * F - F_prev
         for _ in range(max_iter):
             qn = Keff_inv @ (rhs0 + Fk)
-            qdn = a1 * (qn - q) - qd
+            qdn = two_over_h * (qn - q) - qd
             Fnew = rm.wheel_rail_forces(p, v, qn, qdn)
             diff = np.max(np.abs(Fnew - Fk))
             Fk = Fnew
@@ -41,8 +41,8 @@ def simulate_reference(p: dict, v: float, duration: float, h: float = 1e-4, eps:
         else:
             raise RuntimeError(f"force iteration did not converge at step {k}")
         qn = Keff_inv @ (rhs0 + Fk)
-        qddn = a0 * (qn - q) - a2 * qd - qdd
-        qd = a1 * (qn - q) - qd
+        qddn = four_over_h2 * (qn - q) - four_over_h * qd - qdd
+        qd = two_over_h * (qn - q) - qd
         q, qdd = qn, qddn
         F_prev, F = F, Fk
         if k % record_every == 0:

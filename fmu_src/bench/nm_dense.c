@@ -88,15 +88,15 @@ int nmd_start(nmd_stepper *s, const double *q0, const double *qd0, nm_force_fn f
 int nmd_step(nmd_stepper *s, nm_force_fn force, void *ctx, double eps, int maxit)
 {
     const int n = s->n, nf = s->nf;
-    const double h = s->h, a0 = 4.0 / (h * h), a1 = 2.0 / h, a2 = 4.0 / h;
+    const double h = s->h, four_over_h2 = 4.0 / (h * h), two_over_h = 2.0 / h, four_over_h = 4.0 / h;
     double rhs[NM_MAX_N], base[NM_MAX_N], qn[NM_MAX_N], qdn[NM_MAX_N];
     double F[NM_MAX_F], Fn[NM_MAX_F];
 
-    /* K* q_{n+1} = F_{n+1} + B(a0 q + a2 q' + q'') + C(a1 q + q'): the F-free part once */
+    /* K* q_{n+1} = F_{n+1} + B(four_over_h2 q + four_over_h q' + q'') + C(two_over_h q + q'): the F-free part once */
     for (int i = 0; i < n; i++) {
-        double r = s->Bd[i] * (a0 * s->q[i] + a2 * s->qd[i] + s->qdd[i]);
+        double r = s->Bd[i] * (four_over_h2 * s->q[i] + four_over_h * s->qd[i] + s->qdd[i]);
         const double *Ci = s->C + i * n;
-        for (int j = 0; j < n; j++) r += Ci[j] * (a1 * s->q[j] + s->qd[j]);
+        for (int j = 0; j < n; j++) r += Ci[j] * (two_over_h * s->q[j] + s->qd[j]);
         rhs[i] = r;
     }
     for (int i = 0; i < n; i++) {
@@ -119,7 +119,7 @@ int nmd_step(nmd_stepper *s, nm_force_fn force, void *ctx, double eps, int maxit
             double x = base[i];
             for (int k = 0; k < nf; k++) x += Ki[k] * F[k];
             qn[i] = x;
-            qdn[i] = a1 * (x - s->q[i]) - s->qd[i];
+            qdn[i] = two_over_h * (x - s->q[i]) - s->qd[i];
         }
         if (force(ctx, qn, qdn, Fn) != 0) return NM_EFORCE;
         double diff = 0.0;
@@ -139,8 +139,8 @@ int nmd_step(nmd_stepper *s, nm_force_fn force, void *ctx, double eps, int maxit
         for (int k = 0; k < nf; k++) x += Ki[k] * F[k];
         const double dq = x - s->q[i];
         qn[i] = x;
-        qdn[i] = a1 * dq - s->qd[i];
-        qddn[i] = a0 * dq - a2 * s->qd[i] - s->qdd[i];
+        qdn[i] = two_over_h * dq - s->qd[i];
+        qddn[i] = four_over_h2 * dq - four_over_h * s->qd[i] - s->qdd[i];
         if (!isfinite(x) || !isfinite(qdn[i]) || !isfinite(qddn[i])) return NM_ENONFINITE;
     }
     memcpy(s->q, qn, sizeof(double) * (size_t)n);

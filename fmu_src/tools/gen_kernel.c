@@ -30,7 +30,7 @@ typedef char rv_params_is_doubles_only[sizeof(rv_params) == RV_NPARAMS * sizeof(
 
 typedef struct {
     int C[N][N], L[N][N], Lt[N][N]; /* union of the patterns: 1 where some sample has a non-zero */
-    int ng, nit, gi[N];             /* G's rows, which must agree between samples */
+    int ng, nit, gi[N];             /* flex's rows, which must agree between samples */
 } pattern;
 
 static int var_index(const char *name)
@@ -71,7 +71,7 @@ static int sample(const rv_params *p, double h, pattern *pat, int first)
         pat->ng = s.ng; pat->nit = s.nit;
         memcpy(pat->gi, s.gi, sizeof pat->gi);
     } else if (s.ng != pat->ng || s.nit != pat->nit || memcmp(s.gi, pat->gi, sizeof(int) * (size_t)s.ng) != 0) {
-        fprintf(stderr, "gen_kernel: the rows of G differ between parameter samples\n");
+        fprintf(stderr, "gen_kernel: the rows of flex differ between parameter samples\n");
         return -1;
     }
     return 1;
@@ -154,21 +154,21 @@ int main(void)
     }
     printf("}\n\n");
 
-    printf("/* rows of base + G F: the first NMK_NIT (the force iteration's, with their rates), or all */\n"
-           "static void nmk_iterate(const nm_stepper *s, const double *F, const double *base, double a1,\n"
-           "                        double *qn, double *qdn)\n{\n    const double *G = s->G;\n");
+    printf("/* rows of base + flex F: the first NMK_NIT (the force iteration's, with their rates), or all */\n"
+           "static void nmk_iterate(const nm_stepper *s, const double *F, const double *base, double two_over_h,\n"
+           "                        double *qn, double *qdn)\n{\n    const double *flex = s->flex;\n");
     for (int r = 0; r < pat.nit; r++) {
         const int i = pat.gi[r];
         printf("    qn[%d] = base[%d]", i, i);
-        for (int k = 0; k < NM_MAX_F; k++) printf(" + G[%d] * F[%d]", r * NM_MAX_F + k, k);
-        printf(";\n    qdn[%d] = a1 * (qn[%d] - s->q[%d]) - s->qd[%d];\n", i, i, i, i);
+        for (int k = 0; k < NM_MAX_F; k++) printf(" + flex[%d] * F[%d]", r * NM_MAX_F + k, k);
+        printf(";\n    qdn[%d] = two_over_h * (qn[%d] - s->q[%d]) - s->qd[%d];\n", i, i, i, i);
     }
     printf("}\n\nstatic void nmk_commit(const nm_stepper *s, const double *F, const double *base, double *qn)\n"
-           "{\n    const double *G = s->G;\n");
+           "{\n    const double *flex = s->flex;\n");
     for (int r = 0; r < pat.ng; r++) {
         const int i = pat.gi[r];
         printf("    qn[%d] = base[%d]", i, i);
-        for (int k = 0; k < NM_MAX_F; k++) printf(" + G[%d] * F[%d]", r * NM_MAX_F + k, k);
+        for (int k = 0; k < NM_MAX_F; k++) printf(" + flex[%d] * F[%d]", r * NM_MAX_F + k, k);
         printf(";\n");
     }
     printf("}\n\n#endif\n");

@@ -49,7 +49,7 @@ static void to_pattern(nm_csr *S, const double *A, int n, const int *row, const 
         }
 }
 
-/* 1 if s has the kernel's sizes and rows of G */
+/* 1 if s has the kernel's sizes and rows of flex */
 static int kernel_shape(const nm_stepper *s)
 {
     if (s->n != NMK_N || s->nf != NMK_NF || s->ng != NMK_NG || s->nit != NMK_NIT) return 0;
@@ -58,7 +58,7 @@ static int kernel_shape(const nm_stepper *s)
     return 1;
 }
 
-/* 1 if s's C, L, L^T and G rows have exactly the generated kernel's pattern */
+/* 1 if s's C, L, L^T and flex rows have exactly the generated kernel's pattern */
 static int kernel_matches(const nm_stepper *s)
 {
     if (!kernel_shape(s)) return 0;
@@ -112,7 +112,7 @@ int nm_init(nm_stepper *s, int n, int nf, const double *Bdiag, const double *C, 
 static int set_step(nm_stepper *s, double h, int form)
 {
     const int n = s->n, nf = s->nf;
-    double L[NM_MAX_N * NM_MAX_N] = {0}, Gd[NM_MAX_N * NM_MAX_F] = {0};
+    double L[NM_MAX_N * NM_MAX_N] = {0}, flexd[NM_MAX_N * NM_MAX_F] = {0};
     if (!(h > 0.0) || !isfinite(h)) return NM_ESINGULAR;
     /* symmetric positive definite for B > 0 and C, K >= 0: dense Cholesky here (once per step
      * size), kept sparse for the steps. Nothing in s changes until the factorisation has
@@ -142,12 +142,12 @@ static int set_step(nm_stepper *s, double h, int form)
     to_csr(&s->Lt, Lt, n, 0);
     for (int i = 0; i < n; i++) s->Ldinv[i] = 1.0 / L[i * n + i];
 
-    /* G: the columns of (K*)^-1 that F drives (F lives in rows 0..nf-1 only) */
+    /* flex: the columns of (K*)^-1 that F drives (F lives in rows 0..nf-1 only) */
     for (int k = 0; k < nf; k++) {
         double e[NM_MAX_N] = {0};
         e[k] = 1.0;
         solve(s, e);
-        for (int i = 0; i < n; i++) Gd[i * NM_MAX_F + k] = e[i];
+        for (int i = 0; i < n; i++) flexd[i * NM_MAX_F + k] = e[i];
     }
     /* keep the rows with a non-zero entry: first those F reads (the iteration's), then the rest */
     int is_dep[NM_MAX_N] = {0};
@@ -156,10 +156,10 @@ static int set_step(nm_stepper *s, double h, int form)
     for (int pass = 1; pass >= 0; pass--) {
         for (int i = 0; i < n; i++) {
             int nz = 0;
-            for (int k = 0; k < nf; k++) nz |= Gd[i * NM_MAX_F + k] != 0.0;
+            for (int k = 0; k < nf; k++) nz |= flexd[i * NM_MAX_F + k] != 0.0;
             if (!nz || is_dep[i] != pass) continue;
             s->gi[s->ng] = i;
-            memcpy(s->G + s->ng * NM_MAX_F, Gd + i * NM_MAX_F, sizeof(double) * NM_MAX_F);
+            memcpy(s->flex + s->ng * NM_MAX_F, flexd + i * NM_MAX_F, sizeof(double) * NM_MAX_F);
             s->ng++;
         }
         if (pass == 1) s->nit = s->ng;
@@ -184,9 +184,9 @@ static int set_step(nm_stepper *s, double h, int form)
 #endif
     s->form = form;
     s->h = h;
-    s->a0 = 4.0 / (h * h);
-    s->a1 = 2.0 / h;
-    s->a2 = 4.0 / h;
+    s->four_over_h2 = 4.0 / (h * h);
+    s->two_over_h = 2.0 / h;
+    s->four_over_h = 4.0 / h;
     return 0;
 }
 
@@ -225,19 +225,19 @@ static inline int step(nm_stepper *s, const double *p, nm_force_fn force, void *
                 const int kernel)
 {
     const int n = s->n, nf = s->nf;
-    const double a0 = s->a0, a1 = s->a1, a2 = s->a2;
+    const double four_over_h2 = s->four_over_h2, two_over_h = s->two_over_h, four_over_h = s->four_over_h;
     const nm_csr *C = &s->Cs, *L = &s->L, *Lt = &s->Lt;
-    /* Every vector is zero beyond n (and F beyond nf, as G is), so loops over the fixed sizes
+    /* Every vector is zero beyond n (and F beyond nf, as flex is), so loops over the fixed sizes
      * NM_MAX_N, NM_MAX_F are harmless, and the compiler can unroll and vectorise them. */
     double w[NM_MAX_N], base[NM_MAX_N], qn[NM_MAX_N], qdn[NM_MAX_N], qddn[NM_MAX_N];
     double F[NM_MAX_F] = {0}, Fn[NM_MAX_F] = {0};
 
-    /* K* q_{n+1} = F_{n+1} + p + B(a0 q + a2 q' + q'') + C(a1 q + q'): the F-free part once per
+    /* K* q_{n+1} = F_{n+1} + p + B(four_over_h2 q + four_over_h q' + q'') + C(two_over_h q + q'): the F-free part once per
      * step. The forward substitution with L runs in the same row loop as the right-hand side,
      * the back substitution with L^T overwrites it in place. */
     for (int i = 0; i < NM_MAX_N; i++) {
-        w[i] = a1 * s->q[i] + s->qd[i];
-        base[i] = s->Bd[i] * (a0 * s->q[i] + a2 * s->qd[i] + s->qdd[i]);
+        w[i] = two_over_h * s->q[i] + s->qd[i];
+        base[i] = s->Bd[i] * (four_over_h2 * s->q[i] + four_over_h * s->qd[i] + s->qdd[i]);
     }
     if (p)
         for (int i = 0; i < n; i++) base[i] += p[i];
@@ -265,7 +265,7 @@ static inline int step(nm_stepper *s, const double *p, nm_force_fn force, void *
     for (int d = 0; d < s->nfix; d++) { /* what F reads but cannot move: F-free values */
         const int i = s->fix[d];
         qn[i] = base[i];
-        qdn[i] = a1 * (base[i] - s->q[i]) - s->qd[i];
+        qdn[i] = two_over_h * (base[i] - s->q[i]) - s->qd[i];
     }
 
     int it = 0, converged = nf == 0;
@@ -274,16 +274,16 @@ static inline int step(nm_stepper *s, const double *p, nm_force_fn force, void *
         it++;
 #ifndef NM_NO_KERNEL
         if (kernel)
-            nmk_iterate(s, F, base, a1, qn, qdn);
+            nmk_iterate(s, F, base, two_over_h, qn, qdn);
         else
 #endif
-            for (int r = 0; r < s->nit; r++) { /* q = base + G F where F both reads and moves */
+            for (int r = 0; r < s->nit; r++) { /* q = base + flex F where F both reads and moves */
                 const int i = s->gi[r];
-                const double *g = s->G + r * NM_MAX_F;
+                const double *g = s->flex + r * NM_MAX_F;
                 double x = base[i];
                 for (int k = 0; k < NM_MAX_F; k++) x += g[k] * F[k];
                 qn[i] = x;
-                qdn[i] = a1 * (x - s->q[i]) - s->qd[i];
+                qdn[i] = two_over_h * (x - s->q[i]) - s->qd[i];
             }
         if (force(ctx, qn, qdn, Fn) != 0) return NM_EFORCE;
         /* max |change| and sum (NaN or Inf anywhere makes it non-finite) in two independent
@@ -308,17 +308,17 @@ static inline int step(nm_stepper *s, const double *p, nm_force_fn force, void *
     else
 #endif
         for (int r = 0; r < s->ng; r++) {
-            const double *g = s->G + r * NM_MAX_F;
+            const double *g = s->flex + r * NM_MAX_F;
             double x = base[s->gi[r]];
             for (int k = 0; k < NM_MAX_F; k++) x += g[k] * F[k];
             qn[s->gi[r]] = x;
         }
     for (int i = 0; i < NM_MAX_N; i++) {
         const double dq = qn[i] - s->q[i];
-        qdn[i] = a1 * dq - s->qd[i];
-        qddn[i] = a0 * dq - a2 * s->qd[i] - s->qdd[i];
+        qdn[i] = two_over_h * dq - s->qd[i];
+        qddn[i] = four_over_h2 * dq - four_over_h * s->qd[i] - s->qdd[i];
     }
-    double sum[2] = {0.0, 0.0}; /* a non-finite q or q' makes q'' non-finite too (a0 > a1) */
+    double sum[2] = {0.0, 0.0}; /* a non-finite q or q' makes q'' non-finite too (four_over_h2 > two_over_h) */
     for (int i = 0; i < NM_MAX_N; i += 2) {
         sum[0] += qddn[i];
         sum[1] += qddn[i + 1];
@@ -339,7 +339,7 @@ static inline int step(nm_stepper *s, const double *p, nm_force_fn force, void *
  *     u = q + h q' + h^2/4 q'',   u' = q' + h/2 q''
  * the equation of motion at t_n + h gives  M* q''_{n+1} = F_{n+1} + p - C u' - K u,  and then
  *     q_{n+1} = u + h^2/4 q''_{n+1},   q'_{n+1} = u' + h/2 q''_{n+1}.
- * G holds columns of (M*)^-1 here, so the force iteration is the displacement form's with q''
+ * flex holds columns of (M*)^-1 here, so the force iteration is the displacement form's with q''
  * in place of q. Generic loops only: short steps are rare. */
 static int step_short(nm_stepper *s, const double *p, nm_force_fn force, void *ctx, double eps, int maxit)
 {
@@ -370,7 +370,7 @@ static int step_short(nm_stepper *s, const double *p, nm_force_fn force, void *c
         for (int r = 0; r < s->nit; r++) {
             const int i = s->gi[r];
             double x = base[i];
-            for (int k = 0; k < NM_MAX_F; k++) x += s->G[r * NM_MAX_F + k] * F[k];
+            for (int k = 0; k < NM_MAX_F; k++) x += s->flex[r * NM_MAX_F + k] * F[k];
             qn[i] = u[i] + hh4 * x;
             qdn[i] = ud[i] + h2 * x;
         }
@@ -387,7 +387,7 @@ static int step_short(nm_stepper *s, const double *p, nm_force_fn force, void *c
     memcpy(qddn, base, sizeof qddn);
     for (int r = 0; r < s->ng; r++) {
         double x = base[s->gi[r]];
-        for (int k = 0; k < NM_MAX_F; k++) x += s->G[r * NM_MAX_F + k] * F[k];
+        for (int k = 0; k < NM_MAX_F; k++) x += s->flex[r * NM_MAX_F + k] * F[k];
         qddn[s->gi[r]] = x;
     }
     double sum = 0.0;
@@ -445,7 +445,7 @@ int nm_valid(const nm_stepper *s)
     for (int k = s->nf; k < NM_MAX_F; k++) {
         if (s->F[k] != 0.0 || s->F_prev[k] != 0.0) return 0;
         for (int r = 0; r < s->ng; r++)
-            if (s->G[r * NM_MAX_F + k] != 0.0) return 0;
+            if (s->flex[r * NM_MAX_F + k] != 0.0) return 0;
     }
     if (s->form != NM_DISPLACEMENT && !(s->form == NM_ACCELERATION && s->kernel == 0)) return 0;
 #ifndef NM_NO_KERNEL
@@ -453,7 +453,7 @@ int nm_valid(const nm_stepper *s)
 #else
     if (s->kernel != 0) return 0;
 #endif
-    if (!(s->h > 0.0) || s->a0 != 4.0 / (s->h * s->h) || s->a1 != 2.0 / s->h || s->a2 != 4.0 / s->h) return 0;
+    if (!(s->h > 0.0) || s->four_over_h2 != 4.0 / (s->h * s->h) || s->two_over_h != 2.0 / s->h || s->four_over_h != 4.0 / s->h) return 0;
     return csr_valid(&s->Cs, n, 0) && csr_valid(&s->L, n, -1) && csr_valid(&s->Lt, n, 1);
 }
 
@@ -477,14 +477,14 @@ static void tri_unpack(nm_csr *d, const nm_tri *S, int n)
 
 static void factor_save(nm_factor *f, const nm_stepper *s)
 {
-    f->h = s->h; f->a0 = s->a0; f->a1 = s->a1; f->a2 = s->a2;
+    f->h = s->h; f->four_over_h2 = s->four_over_h2; f->two_over_h = s->two_over_h; f->four_over_h = s->four_over_h;
     f->form = s->form; f->kernel = s->kernel;
     tri_pack(&f->L, &s->L, s->n);
     tri_pack(&f->Lt, &s->Lt, s->n);
     memcpy(f->Ldinv, s->Ldinv, sizeof f->Ldinv);
     f->ng = s->ng; f->nit = s->nit;
     memcpy(f->gi, s->gi, sizeof f->gi);
-    memcpy(f->G, s->G, sizeof f->G);
+    memcpy(f->flex, s->flex, sizeof f->flex);
     f->nfix = s->nfix;
     memcpy(f->fix, s->fix, sizeof f->fix);
 }
@@ -501,14 +501,14 @@ static void factor_load(nm_stepper *s, const nm_factor *f)
 #endif
             to_csr(&s->Cs, s->C, n, 0);
     }
-    s->h = f->h; s->a0 = f->a0; s->a1 = f->a1; s->a2 = f->a2;
+    s->h = f->h; s->four_over_h2 = f->four_over_h2; s->two_over_h = f->two_over_h; s->four_over_h = f->four_over_h;
     s->form = f->form; s->kernel = f->kernel;
     tri_unpack(&s->L, &f->L, n);
     tri_unpack(&s->Lt, &f->Lt, n);
     memcpy(s->Ldinv, f->Ldinv, sizeof s->Ldinv);
     s->ng = f->ng; s->nit = f->nit;
     memcpy(s->gi, f->gi, sizeof s->gi);
-    memcpy(s->G, f->G, sizeof(double) * (size_t)(f->ng * NM_MAX_F));
+    memcpy(s->flex, f->flex, sizeof(double) * (size_t)(f->ng * NM_MAX_F));
     s->nfix = f->nfix;
     memcpy(s->fix, f->fix, sizeof s->fix);
 }
@@ -654,7 +654,7 @@ int nm_adapt_valid(const nm_adapt *a, const nm_stepper *s)
         if (f->kernel && s->n != NMK_N) return 0; /* factor_load lays C out on the kernel's rows */
 #endif
         nm_stepper t = *s; /* the stepper as it would be with this level: nm_valid checks it all */
-        t.ng = 0; /* G's rows are copied up to ng: bound it first */
+        t.ng = 0; /* flex's rows are copied up to ng: bound it first */
         factor_load(&t, f);
         if (!nm_valid(&t)) return 0;
     }
