@@ -139,7 +139,7 @@ MUTANTS = [
            [(RV, "+ c1 * (sd - 2.0 * rl->vz) - Mw * rl->az;", "+ c1 * (sd - 2.0 * rl->vz) + Mw * rl->az;")],
            [WI + "test_rail_force_is_static_load_plus_primary_forces_less_the_wheelset_inertia"]),
     mutant("wheelset-inertia-wheels", "rail acceleration", "the wheel loads P_1, P_2 without the wheelset's inertia",
-           [(RV, "const double inertia = 0.5 * Mw * rl->az;", "const double inertia = 0.0 * Mw * rl->az;")],
+           [(RV, "const double inertia = 0.5 * p->M_w * rl->az;", "const double inertia = 0.0 * p->M_w * rl->az;")],
            [WI + "test_rail_force_is_static_load_plus_primary_forces_less_the_wheelset_inertia"]),
     mutant("bridge-az-convective", "rail acceleration", "the Coriolis term v w_xt instead of 2 v w_xt",
            [("fmu_src/bridge/bridge_beam.c", "+ 2.0 * v * kn * b->qd[k] * cn[k];", "+ 1.0 * v * kn * b->qd[k] * cn[k];")],
