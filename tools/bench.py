@@ -50,6 +50,9 @@ import subprocess
 import sys
 import tempfile
 import time
+import warnings
+import xml.etree.ElementTree as ET
+import zipfile
 from pathlib import Path
 from typing import Callable
 
@@ -441,7 +444,6 @@ def coupling(repeat: int, sizes=(1, 2, 4, 8, 16)) -> dict:
     section("5. trains of 1-16 vehicles passing a bridge (railfmu.cosim, H = 1 ms, Gauss-Seidel), "
             f"{SPEED:g} km/h, until the last wheelset has left it")
     try:
-        import warnings
         from railfmu.cosim import cosimulate
     except ImportError:
         print("  railfmu.cosim is not available")
@@ -476,7 +478,6 @@ def coupling_schemes(repeat: int) -> dict:
     section("9. coupling schemes: one vehicle at 300 km/h, 0.8 s; Gauss-Seidel at H = 0.25 ms against strong "
             "coupling at H = 2 ms (each the step at which it meets 0.2 % of the peak deck acceleration)")
     try:
-        import warnings
         from railfmu.cosim import cosimulate
     except ImportError:
         print("  railfmu.cosim is not available")
@@ -499,13 +500,18 @@ def coupling_schemes(repeat: int) -> dict:
 
 
 # ------------------------------------------------------------------------ 6. SSP in libcosim ----
+def ssp_stop_time(ssp: Path) -> float:
+    """The stop time (s) of an SSP file's default experiment."""
+    with zipfile.ZipFile(ssp) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    return float(root.find("{http://ssp-standard.org/SSP1/SystemStructureDescription}DefaultExperiment")
+                 .get("stopTime"))
+
+
 def libcosim_ssp(repeat: int, sizes=(1, 4)) -> dict:
     section(f"6. the bridge crossing as an SSP in libcosim (fixed-step Jacobi, H = 1 ms), {SPEED:g} km/h, "
             "against railfmu.cosim's Jacobi run")
     try:
-        import warnings
-        import xml.etree.ElementTree as ET
-        import zipfile
         from libcosimpy.CosimEnums import CosimVariableType
         from libcosimpy.CosimExecution import CosimExecution
         from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
@@ -524,17 +530,13 @@ def libcosim_ssp(repeat: int, sizes=(1, 4)) -> dict:
         warnings.simplefilter("ignore")
         for n in sizes:
             ssp = write_ssp(Path(tmp) / f"train{n}.ssp", n, SPEED, bridge=True, H=H)
-            with zipfile.ZipFile(ssp) as z:
-                root = ET.fromstring(z.read("SystemStructure.ssd"))
-            stop = float(root.find("{http://ssp-standard.org/SSP1/SystemStructureDescription}DefaultExperiment")
-                         .get("stopTime"))
+            stop = ssp_stop_time(ssp)
             steps = int(round(stop / H))
             watch = [("bridge", "midspan.z")] + [(f"vehicle{k + 1:02d}", "wheelset[1].railFz") for k in range(n)]
             stepping = []
 
             def run(pool: bool) -> dict:
                 # a step size given to libcosimpy replaces the SSD's algorithm by one with the default pool
-                t0 = time.perf_counter()
                 ex = (CosimExecution.from_ssp_file(str(ssp), step_size=int(round(H * 1e9))) if pool
                       else CosimExecution.from_ssp_file(str(ssp)))
                 obs = CosimObserver.create_time_series(buffer_size=steps + 1)
@@ -589,9 +591,6 @@ def cpu_of(fn: Callable[[], object], repeat: int) -> float:
 def master_loops(repeat: int, sizes=(1, 4, 16)) -> dict:
     section(f"8. the co-simulation master's loops, {SPEED:g} km/h, H = 1 ms, until the last wheelset has left the "
             "bridge: CPU ms per simulated second (the stepping only: a full run less one of its first quarter)")
-    import warnings
-    import xml.etree.ElementTree as ET
-    import zipfile
     from railfmu.cosim import Master, build_system
     from railfmu.cosim.compiled import load_library
     from railfmu.cosim.ssp import write_ssp
@@ -612,10 +611,7 @@ def master_loops(repeat: int, sizes=(1, 4, 16)) -> dict:
         warnings.simplefilter("ignore")
         for n in sizes:
             ssp = write_ssp(Path(tmp) / f"train{n}.ssp", n, SPEED, bridge=True, H=H)
-            with zipfile.ZipFile(ssp) as z:
-                root = ET.fromstring(z.read("SystemStructure.ssd"))
-            stop = float(root.find("{http://ssp-standard.org/SSP1/SystemStructureDescription}DefaultExperiment")
-                         .get("stopTime"))
+            stop = ssp_stop_time(ssp)
             record = {"bridge": ["midspan.z"], **{f"vehicle{k + 1:02d}": ["wheelset[1].railFz"] for k in range(n)}}
             row: dict = dict(duration_s=stop)
             results = {}

@@ -100,39 +100,33 @@ def print_safety(s: Mapping) -> None:
         print(f"warning: {w}", file=sys.stderr)
 
 
+def _number(s: str, kind, ok, refusal: str, unit: str = ""):
+    """`s` as `kind` if ok(x) holds, else argparse's error: '<s> is not a number' or `refusal`."""
+    try:
+        x = kind(s)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{s!r} is not a number{f' ({unit})' if unit else ''}") from None
+    if not (math.isfinite(x) and ok(x)):
+        raise argparse.ArgumentTypeError(refusal)
+    return x
+
+
 def positive(kind):
     """An argparse type: `kind` (int or float) > 0."""
     def conv(s: str):
-        try:
-            x = kind(s)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{s!r} is not a number") from None
-        if not (x > 0 and math.isfinite(x)):
-            raise argparse.ArgumentTypeError(f"{s!r} must be a finite number > 0")
-        return x
+        return _number(s, kind, lambda x: x > 0, f"{s!r} must be a finite number > 0")
     return conv
 
 
 def non_negative(s: str) -> float:
     """An argparse type: a finite float >= 0."""
-    try:
-        x = float(s)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{s!r} is not a number") from None
-    if not (x >= 0 and math.isfinite(x)):
-        raise argparse.ArgumentTypeError(f"{s!r} must be a finite number >= 0")
-    return x
+    return _number(s, float, lambda x: x >= 0, f"{s!r} must be a finite number >= 0")
 
 
 def speed_kmh(s: str) -> float:
     """An argparse type: a service speed in km/h, in (0, MAX_SPEED_KMH]; the message says km/h."""
-    try:
-        x = float(s)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{s!r} is not a number (km/h)") from None
-    if not (math.isfinite(x) and 0 < x <= MAX_SPEED_KMH):
-        raise argparse.ArgumentTypeError(f"{s} km/h must lie in (0, {MAX_SPEED_KMH:g}] km/h")
-    return x
+    return _number(s, float, lambda x: 0 < x <= MAX_SPEED_KMH, f"{s} km/h must lie in (0, {MAX_SPEED_KMH:g}] km/h",
+                   "km/h")
 
 
 # ------------------------------------------------------------------------- speed ranges ----
