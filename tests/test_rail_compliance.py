@@ -392,3 +392,29 @@ def test_track_warns_of_a_rail_damper_with_held_inputs(tmp_path, capsys):
         assert main(["track", "--duration", "0.3", "--settle", "0.1", "--set", "k_r=5e7", "--out",
                      str(tmp_path / str(len(extra))), *extra]) == 0
         assert ("rail damper" in capsys.readouterr().err) == warned
+
+
+def test_the_adaptive_step_carries_the_rail_element_through_the_first_impacts():
+    """The rail's Kelvin element is advanced with every accepted adaptive step (its trial length
+    inside the force iteration, its state after acceptance): over the first flange impacts at
+    250 km/h on a compliant rail the adaptive step converges to a fine fixed step as the
+    tolerance falls (measured: q1 within 2.6e-6 m at 1e-9 and 1.0e-7 m at 1e-11, peak flange
+    force within 0.01 %), with the rail deflecting (0.9 mm) as in the reference. Before the
+    hunting settles, so that the comparison is of integrators, not of a chaotic trajectory."""
+    sv = {"k_r": 5e7, "c_r": 2e5, "qd_start[1]": 0.3}
+
+    def go(**kw) -> np.ndarray:
+        return simulate(speed_kmh=250, duration=2.6, output_interval=1e-3, progress=False, start_values={**sv, **kw})
+
+    def peak(r: np.ndarray, name: str) -> float:
+        m = r["time"] >= 1.5
+        return max(float(np.max(np.abs(r[f"wheelset[{j}].{name}{i}"][m]))) for j, i in WHEELS)
+    ref = go(h=1e-5)
+    assert peak(ref, "rail.uy_") > 1e-4 and peak(ref, "P_h") > 1e4       # the flanges do strike
+    err = {}
+    for tol in (1e-9, 1e-11):
+        r = go(h=1e-3, tolerance=tol)
+        err[tol] = float(np.max(np.abs(r["q[1]"] - ref["q[1]"])))
+        assert peak(r, "P_h") == pytest.approx(peak(ref, "P_h"), rel=1e-3)
+        assert peak(r, "rail.uy_") == pytest.approx(peak(ref, "rail.uy_"), rel=1e-3)
+    assert err[1e-11] < 1e-6 and err[1e-9] > 3 * err[1e-11]

@@ -216,4 +216,8 @@ MUTANTS = [
            [("fmu_src/cosim/cosim_loop.c", "if ((unsigned long long)(k + 1) % s->record_every == 0) {",
              "if ((unsigned long long)k % s->record_every == 0) {")],
            ["tests/test_compiled_loop.py::test_compiled_loop_records_bit_identical_results"]),
+    mutant("adaptive-rail-element-held", "stepper", "the adaptive step's trial steps see no rail element step (length 0)",
+           [("fmu_src/vehicle/model.c", "d->lat_h = tau - c->tau; /* the trial step's length, for the rail element in the forces */",
+             "d->lat_h = 0.0; /* the trial step's length, for the rail element in the forces */")],
+           ["tests/test_rail_compliance.py::test_the_adaptive_step_carries_the_rail_element_through_the_first_impacts"]),
 ]
