@@ -123,6 +123,8 @@ CL_EXPORT int cl_run(const cl_system *s, cl_progress *p, long long k_to)
                     return fail(p, st, i, CL_GET_REAL);
         }
         if ((unsigned long long)(k + 1) % s->record_every == 0) {
+            /* never past the rows given, even if this rule and rows_needed ever disagree */
+            if (p->r >= s->n_rows) return CL_BAD_ARGUMENTS;
             s->times[p->r] = s->t0 + (double)(k + 1) * s->H;
             if (s->ny > 0)
                 memcpy(s->rows + p->r * s->ny, s->Y, s->ny * sizeof *s->Y);

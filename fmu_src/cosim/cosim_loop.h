@@ -65,7 +65,8 @@ typedef struct {
  * of the first call above fmi2Warning (p says which, p->k is the failing step, and the
  * components' times say how far each got), or CL_BAD_ARGUMENTS, before any call, when the
  * system is inconsistent (a NULL pointer where a call or a value needs one, an index outside
- * Y, H not finite and positive, record_every 0, or too few rows for the steps asked). */
+ * Y, H not finite and positive, record_every 0, or too few rows for the steps asked); it never
+ * writes past the n_rows rows (CL_BAD_ARGUMENTS, mid-run, rather than that). */
 #define CL_BAD_ARGUMENTS (-1)
 int cl_run(const cl_system *s, cl_progress *p, long long k_to);
 
