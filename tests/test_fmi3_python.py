@@ -14,6 +14,8 @@ import railfmu
 from railfmu.core.errors import ParameterError, SimulationError
 from railfmu.core.fmu import REPO, fmi_version_key, fmu_path, scalar_variables, variable_map
 from railfmu.core.instance import DISCARDED, FMI2Instance, FMI3Instance, INSTANCE_CLASSES, open_instance
+from railfmu.analyses.continuation import Kick, branch_job, branch_settings, continuation
+from railfmu.analyses.linear import linear_critical_speed, linear_system, parameter_vector
 
 
 @pytest.fixture(scope="module")
@@ -123,3 +125,49 @@ def test_the_fmi_version_defaults_to_that_of_the_fmu_given(vehicle3):
     assert isinstance(open_instance(vehicle3), FMI3Instance) and isinstance(open_instance(), FMI2Instance)
     with pytest.raises(ParameterError, match="FMI 3.0 FMU, not FMI 2.0"):     # a version that contradicts the FMU
         open_instance(vehicle3, fmi_version=2)
+
+
+def test_continuation_with_fmi_version_3_equals_fmi_version_2_bit_for_bit(vehicle3):
+    """A short continuation in speed (started 18 mm off centre: flange impacts; a kick at every
+    speed) and one continued from a saved state: the same rows and records."""
+    kw = dict(dwell=1.0, window=0.5, kick=Kick(amplitude_m=2e-3), series=True, states=True,
+              start_values={"q_start[1]": 0.018})
+    a = continuation([300.0, 280.0], **kw, fmi_version=2)
+    b = continuation([300.0, 280.0], **kw, fmi_version=3)
+    assert same_bits(a.rows, b.rows) and same_bits(a.series, b.series) and len(a.series) == 200
+    assert np.abs(a.series["wheelset[1].P_h1"]).max() > 0      # the flange was struck: a nonlinear run
+    assert [t for t, _ in a.states] == [t for t, _ in b.states]
+    # each version continues from its own saved state to the same bits
+    kw = dict(dwell=0.5, window=0.5, start_values={"q_start[1]": 0.018})
+    c = continuation([270.0], **kw, start_state=a.states[-1], fmi_version=2)
+    d = continuation([270.0], **kw, start_state=b.states[-1], fmu=vehicle3)
+    assert same_bits(c.rows, d.rows) and c.rows["t_end_s"][0] == pytest.approx(2.5)
+    # a branch as the report and `stability --nonlinear` run it (in a worker: plain settings)
+    s2 = branch_settings(0.5, 0.5, 0.5, 0.01, {}, fmu_path(), None, Kick())
+    s3 = branch_settings(0.5, 0.5, 0.5, 0.01, {}, vehicle3, None, Kick())
+    assert (s2["fmi_version"], s3["fmi_version"]) == ("2.0", "3.0")
+    assert same_bits(branch_job("up", [250.0, 260.0], s2), branch_job("up", [250.0, 260.0], s3))
+
+
+def test_linear_analysis_with_fmi_version_3_calls_the_fmi3_binary_and_gets_the_same_bits(vehicle3):
+    assert np.array_equal(parameter_vector(fmi_version=3), parameter_vector())
+    a, b = linear_system(240.0, {"k_1h": 2.5e6}), linear_system(240.0, {"k_1h": 2.5e6}, fmi_version=3)
+    for n in ("Bdiag", "K", "C", "Kw", "Cw"):
+        assert getattr(a, n).tobytes() == getattr(b, n).tobytes(), n
+    assert a.v == b.v and np.abs(a.Kw).max() > 0
+    la, lb = linear_critical_speed(step_kmh=20.0), linear_critical_speed(fmu=vehicle3, step_kmh=20.0)
+    assert la == lb and 200 < la.speed_kmh < 250
+    with pytest.raises(ParameterError, match="FMI 3.0 FMU, not FMI 2.0"):
+        linear_system(240.0, fmu=vehicle3, fmi_version=2)
+    with pytest.raises(ParameterError, match="M_w"):
+        linear_system(240.0, {"M_w": 0.0}, fmi_version=3)
+
+
+def test_cli_stability_with_fmi_3_prints_what_fmi_2_prints(vehicle3, tmp_path):
+    out = {}
+    for v in ("2", "3"):
+        r = subprocess.run([sys.executable, "-m", "railfmu", "stability", "--fmi", v], capture_output=True,
+                           text=True, cwd=REPO)
+        assert r.returncode == 0, r.stderr
+        out[v] = r.stdout
+    assert out["2"] == out["3"] and "linear critical speed" in out["2"]

@@ -29,7 +29,7 @@ from .analyses.metrics import EN_BAND_HZ, EN_STEP_M, EN_WINDOW_M, HUNTING_FRACTI
 from .analyses.sweep import make_cases, sweep
 from .analyses.sweep_table import CSV_NAME, META_NAME, fmu_digest, read_rows, write_table
 from .core import __version__
-from .core.fmu import model_parameter, read_interface, resolve
+from .core.fmu import fmi_version_for, model_parameter, read_interface, resolve
 from .core.fmu import start_values as model_start_values
 from .core.simulate import simulate
 from .core.validation import check_start_values, speed_grid
@@ -420,7 +420,7 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
                 dwell: float = 60.0, up_dwell: float = 120.0, bottom_kmh: float = 60.0, step_kmh: float = 10.0,
                 fine_step_kmh: float = 2.0, workers: int | None = None, scheduler: str | None = None,
                 start_values: Mapping[str, float] | None = None, fmu: Path | str | None = None,
-                progress: bool = True, force: bool = False) -> Path:
+                progress: bool = True, force: bool = False, fmi_version: int | str | None = None) -> Path:
     """Run every analysis and write DIR/report.md with its figures; returns the report's path.
 
     duration: simulated time per sweep speed (s; the paper: 1-3 minutes). speeds_kmh: the sweep.
@@ -430,11 +430,13 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
     the sweep. start_values: parameter overrides (SI) for everything. force: replace a finished
     report in DIR made with other settings (DIR/report_settings.json) and move aside a sweep made
     there with other settings; without it both are kept and EarlierResults is raised before
-    anything runs. The same settings again regenerate the report, resuming its sweep."""
+    anything runs. The same settings again regenerate the report, resuming its sweep.
+    fmi_version: 2 or 3, the FMI version of the vehicle FMU every analysis runs (None: that of
+    `fmu`, or 2 for the default FMU); the report states it."""
     t_start = time.perf_counter()
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    path = resolve(fmu)
+    path = resolve(fmu, fmi_version_for(fmu, fmi_version))
     sv = check_start_values(dict(start_values or {}), path)
     speeds = [float(s) for s in speeds_kmh]
     if not speeds:

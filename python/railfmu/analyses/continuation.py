@@ -22,8 +22,8 @@ from typing import Callable, Iterator, Mapping, Sequence
 
 import numpy as np
 
-from ..core.fmu import WHEELSETS, model_parameter, resolve
-from ..core.instance import FMI2Instance
+from ..core.fmu import WHEELSETS, fmi_version_for, model_parameter, resolve
+from ..core.instance import open_instance
 from ..core.units import KMH
 from ..core.validation import check_start_values, positive, speed_grid
 from ..core.validation import speeds_kmh as check_speeds
@@ -67,7 +67,7 @@ def continuation(speeds_kmh: Sequence[float], dwell: float = 60.0, first_dwell: 
                  start_values: Mapping[str, float] | None = None, kick: Kick | None = None,
                  start_state: tuple[float, bytes] | None = None, fmu: Path | str | None = None,
                  progress: bool = False, series: bool = False, states: bool = False,
-                 on_speed: Callable[[dict], None] | None = None) -> Branch:
+                 on_speed: Callable[[dict], None] | None = None, fmi_version: int | str | None = None) -> Branch:
     """Run one FMU instance through `speeds_kmh` in the given order, keeping its state from one
     speed to the next (the tunable ``v`` is changed between communication steps).
 
@@ -76,7 +76,9 @@ def continuation(speeds_kmh: Sequence[float], dwell: float = 60.0, first_dwell: 
     initial state (SI; the default is the paper's q'23(0) = 0.01 rad/s). kick: a disturbance
     met at the start of every speed step (see :class:`Kick`), or None. start_state: (time,
     serialized FMU state) from an earlier branch's `states` to start from instead of t = 0
-    (start_values must then hold the same parameters).
+    (start_values must then hold the same parameters). fmi_version: 2 or 3, the FMI version of
+    the FMU to run (None: that of `fmu`, or 2 for the default FMU; the model and its bits are
+    the same in both).
     on_speed(row) is called after each speed (e.g. to report progress)."""
     speeds = check_speeds(speeds_kmh)
     first_dwell = dwell if first_dwell is None else first_dwell
@@ -85,7 +87,8 @@ def continuation(speeds_kmh: Sequence[float], dwell: float = 60.0, first_dwell: 
         positive(name, x, "s")
     if window > min(dwell, first_dwell):
         raise ValueError(f"window = {window} s is longer than the dwell ({min(dwell, first_dwell)} s)")
-    path = resolve(fmu)
+    version = fmi_version_for(fmu, fmi_version)
+    path = resolve(fmu, version)
     sv = check_start_values(dict(start_values or {}), path)
     axle = static_axle_load(sv, path)
     d = model_parameter("d", sv, path)
@@ -95,7 +98,7 @@ def continuation(speeds_kmh: Sequence[float], dwell: float = 60.0, first_dwell: 
     if progress:
         from tqdm import tqdm        # optional display, imported only when a bar is shown
         bar = tqdm(total=len(speeds), unit="speed", leave=False)
-    inst = FMI2Instance(path, {**sv, "v": speeds[0] / KMH}, name="continuation")
+    inst = open_instance(path, {**sv, "v": speeds[0] / KMH}, fmi_version=version, name="continuation")
     try:
         with inst:
             set_v = inst.real_writer(["v"])
@@ -282,22 +285,23 @@ class NonlinearAnalysis:
 
 def branch_settings(dwell: float, up_dwell: float, window: float, output_interval: float,
                     start_values: Mapping[str, float] | None, fmu: Path | str, fine_step_kmh: float | None,
-                    kick: Kick, first_dwell: float | None = None) -> dict:
+                    kick: Kick, first_dwell: float | None = None, fmi_version: int | str | None = None) -> dict:
     """The settings of branch_job (plain types, for another process): dwell and up_dwell (s per
     speed, downward and upward), first_dwell (s, at the top speed; default dwell), window,
     output_interval (s), parameter overrides (SI), the FMU, the refinement step (km/h, None or 0:
-    none) and the upward kick."""
+    none), the upward kick and the FMI version (None: that of the FMU)."""
     return dict(dwell=float(dwell), first_dwell=float(first_dwell or dwell), up_dwell=float(up_dwell),
                 window=float(window), output_interval=float(output_interval),
                 start_values=dict(start_values or {}), fmu=str(fmu), fine_step=fine_step_kmh,
-                kick=dict(amplitude_m=kick.amplitude_m, length_m=kick.length_m, lead_m=kick.lead_m))
+                kick=dict(amplitude_m=kick.amplitude_m, length_m=kick.length_m, lead_m=kick.lead_m),
+                fmi_version=fmi_version_for(fmu, fmi_version))
 
 
 def branch_job(direction: str, speeds: list, settings: dict) -> np.ndarray:
     """One branch ('down' or 'up'), coarse then refined, with branch_settings' `settings` (a
     top-level function, for process pools)."""
     kw = dict(window=settings["window"], output_interval=settings["output_interval"],
-              start_values=settings["start_values"], fmu=settings["fmu"])
+              start_values=settings["start_values"], fmu=settings["fmu"], fmi_version=settings.get("fmi_version"))
     if direction == "down":
         br = continuation(speeds, dwell=settings["dwell"], first_dwell=settings["first_dwell"], states=True, **kw)
         return refine_down(br, settings["fine_step"], dwell=settings["dwell"], **kw) if settings["fine_step"] else br.rows
@@ -337,19 +341,21 @@ def nonlinear_analysis(top_kmh: float = 300.0, bottom_kmh: float = 60.0, up_from
                        first_dwell: float | None = None, up_dwell: float = 120.0, window: float = 10.0,
                        output_interval: float = 0.01, start_values: Mapping[str, float] | None = None,
                        kick: Kick | None = None, fmu: Path | str | None = None, parallel: bool = True,
-                       progress: bool = False) -> NonlinearAnalysis:
+                       progress: bool = False, fmi_version: int | str | None = None) -> NonlinearAnalysis:
     """Downward continuation top_kmh -> bottom_kmh and upward continuation up_from_kmh -> top_kmh
     in steps of step_kmh (km/h), dwell / up_dwell s per speed, the boundaries refined at
     fine_step_kmh (None: not refined). The down branch starts from the paper's disturbance (or
     `start_values`), the up branch from straight running, kicked at every speed (`kick`, default
-    Kick()). With `parallel`, the two branches run in two processes."""
-    path = resolve(fmu)
+    Kick()). With `parallel`, the two branches run in two processes. fmi_version: 2 or 3 (None:
+    that of `fmu`, or 2 for the default FMU)."""
+    version = fmi_version_for(fmu, fmi_version)
+    path = resolve(fmu, version)
     check_start_values(dict(start_values or {}), path)
     down_speeds = speed_grid(top_kmh, bottom_kmh, step_kmh)
     up_speeds = speed_grid(top_kmh, up_from_kmh, step_kmh)[::-1]
     kick = kick or Kick()
     settings = branch_settings(dwell, up_dwell, window, output_interval, start_values, path, fine_step_kmh, kick,
-                               first_dwell)
+                               first_dwell, version)
     settings.update(top_kmh=float(top_kmh), bottom_kmh=float(bottom_kmh), up_from_kmh=float(up_from_kmh),
                     step_kmh=float(step_kmh))
     if parallel:

@@ -19,16 +19,28 @@ from pathlib import Path
 from typing import Iterable, Mapping, Sequence
 
 import numpy as np
-from fmpy import platform, sharedLibraryExtension
+from fmpy import platform, platform_tuple, sharedLibraryExtension
 
 from ..core.errors import ParameterError
-from ..core.fmu import read_interface, resolve, unzipped_fmu
+from ..core.fmu import fmi_version_for, read_interface, resolve, scalar_variables, unzipped_fmu, variable_map
 from ..core.simulate import simulate
 from ..core.units import KMH
 from ..core.validation import check_start_values, non_negative
 from .classify import cycle_amplitudes, envelope_fit, upward_crossings
 
 NDOF = 23
+
+
+def vehicle_fmu(fmu: Path | str | None, fmi_version: int | str | None = None) -> Path:
+    """The vehicle FMU the analysis reads: `fmu`, or the build's vehicle FMU of `fmi_version` (2
+    or 3; None: 2). Both versions carry the same C code, so the matrices are the same bits.
+    ParameterError naming fmi_version when it contradicts the FMU given."""
+    version = fmi_version_for(fmu, fmi_version)
+    path = resolve(fmu, version)
+    if fmi_version is not None and fmu is not None and fmi_version_for(path, None) != version:
+        raise ParameterError(f"{path} is an FMI {read_interface(path).fmiVersion} FMU, not FMI {version}",
+                             "fmi_version")
+    return path
 
 
 def _shared_library(path: Path) -> ctypes.CDLL:
@@ -40,7 +52,9 @@ def _shared_library(path: Path) -> ctypes.CDLL:
 @lru_cache(maxsize=None)
 def _load_library(path: str, mtime: float) -> ctypes.CDLL:
     md = read_interface(path)
-    so = Path(unzipped_fmu(path)) / "binaries" / platform / (md.coSimulation.modelIdentifier + sharedLibraryExtension)
+    # FMI 3.0 names the binaries' folder by the platform tuple (x86_64-linux), FMI 2.0 by linux64
+    folder = platform_tuple if md.fmiVersion.startswith("3") else platform
+    so = Path(unzipped_fmu(path)) / "binaries" / folder / (md.coSimulation.modelIdentifier + sharedLibraryExtension)
     if not so.exists():
         raise FileNotFoundError(f"{so} is missing from {path}")
     lib = ctypes.CDLL(str(so))
@@ -58,17 +72,18 @@ def _load_library(path: str, mtime: float) -> ctypes.CDLL:
 
 
 def parameter_vector(start_values: Mapping[str, float] | None = None, speed_kmh: float | None = None,
-                     fmu: Path | str | None = None) -> np.ndarray:
+                     fmu: Path | str | None = None, *, fmi_version: int | str | None = None) -> np.ndarray:
     """One double per value reference: the model description's start values, overridden by
-    `start_values` (names, SI) and by `speed_kmh` (km/h, sets ``v``)."""
-    path = resolve(fmu)
-    md = read_interface(path)
+    `start_values` (names, SI) and by `speed_kmh` (km/h, sets ``v``). An FMI 3.0 array holds
+    one value reference per element, as its FMI 2.0 scalars do."""
+    path = vehicle_fmu(fmu, fmi_version)
+    variables = scalar_variables(path)
     sv = check_start_values(dict(start_values or {}), path)
     if speed_kmh is not None:
         sv["v"] = non_negative("speed_kmh", speed_kmh, "km/h") / KMH
-    n = max(v.valueReference for v in md.modelVariables) + 1
+    n = max(v.valueReference for v in variables) + 1
     val = np.zeros(n)
-    for v in md.modelVariables:
+    for v in variables:
         if v.name in sv:
             val[v.valueReference] = float(sv[v.name])
         elif v.start is not None and v.type in ("Real", "Integer"):
@@ -103,10 +118,11 @@ class LinearSystem:
 
 
 def linear_system(speed_kmh: float, start_values: Mapping[str, float] | None = None,
-                  fmu: Path | str | None = None) -> LinearSystem:
+                  fmu: Path | str | None = None, *, fmi_version: int | str | None = None) -> LinearSystem:
     """The linearised system at `speed_kmh` (km/h) from the FMU's C code, with parameters from
-    the model description overridden by `start_values` (SI). ValueError for a bad parameter."""
-    path = resolve(fmu)
+    the model description overridden by `start_values` (SI). fmi_version: the FMI version of the
+    FMU whose binary is called (2 or 3; None: that of `fmu`, or 2). ValueError for a bad parameter."""
+    path = vehicle_fmu(fmu, fmi_version)
     val = parameter_vector(start_values, speed_kmh, path)
     lib = _shared_library(path)
     if lib.railfmu_n_vars() != len(val):
@@ -117,7 +133,7 @@ def linear_system(speed_kmh: float, start_values: Mapping[str, float] | None = N
     args = [np.ascontiguousarray(val)] + [B] + mats
     rc = lib.railfmu_linear_system(*[a.ctypes.data_as(dp) for a in args])
     if rc != 0:
-        names = {v.valueReference: v.name for v in read_interface(path).modelVariables}
+        names = {v.valueReference: v.name for v in scalar_variables(path)}
         if rc - 1 not in names:
             raise ParameterError(f"the model refused the parameters (code {rc})")
         raise ParameterError(f"the model refused the parameters: {names[rc - 1]} = {val[rc - 1]:g} must be > 0",
@@ -128,20 +144,20 @@ def linear_system(speed_kmh: float, start_values: Mapping[str, float] | None = N
 
 def _speed_in(val: np.ndarray, path: Path) -> float:
     """The service speed (m/s) held in a parameter vector."""
-    md = read_interface(path)
-    return float(val[next(v.valueReference for v in md.modelVariables if v.name == "v")])
+    return float(val[variable_map(path)["v"].valueReference])
 
 
 def least_damped(speed_kmh: float, start_values: Mapping[str, float] | None = None,
-                 fmu: Path | str | None = None) -> complex:
+                 fmu: Path | str | None = None, *, fmi_version: int | str | None = None) -> complex:
     """The eigenvalue with the largest real part (1/s) at `speed_kmh`."""
-    return complex(linear_system(speed_kmh, start_values, fmu).eigenvalues()[0])
+    return complex(linear_system(speed_kmh, start_values, fmu, fmi_version=fmi_version).eigenvalues()[0])
 
 
 def damping_curve(speeds_kmh: Iterable[float], start_values: Mapping[str, float] | None = None,
-                  fmu: Path | str | None = None) -> np.ndarray:
+                  fmu: Path | str | None = None, *, fmi_version: int | str | None = None) -> np.ndarray:
     """Structured array over speeds: speed_kmh, max_real_per_s (largest real part, 1/s) and
     frequency_hz (|Im| / 2 pi of that eigenvalue)."""
+    fmu = vehicle_fmu(fmu, fmi_version)
     speeds = [float(s) for s in speeds_kmh]
     out = np.zeros(len(speeds), dtype=[("speed_kmh", float), ("max_real_per_s", float), ("frequency_hz", float)])
     for k, s in enumerate(speeds):
@@ -161,16 +177,17 @@ class LinearCritical:
 
 def linear_critical_speed(start_values: Mapping[str, float] | None = None, fmu: Path | str | None = None,
                           lo_kmh: float = 20.0, hi_kmh: float = 600.0, step_kmh: float = 5.0,
-                          xtol_kmh: float = 1e-4) -> LinearCritical:
+                          xtol_kmh: float = 1e-4, *, fmi_version: int | str | None = None) -> LinearCritical:
     """Lowest speed in [lo_kmh, hi_kmh] where the largest real part of the eigenvalues crosses
     zero from below: bracketed on a `step_kmh` grid, refined by Brent's method to `xtol_kmh`.
+    fmi_version: the FMI version of the FMU (2 or 3; None: that of `fmu`, or 2).
     Raises ValueError when the system is unstable already at lo_kmh or stable up to hi_kmh."""
     # scipy's submodules load on first use (scipy.signal alone takes most of a second to import)
     from scipy.optimize import brentq
     if not (0 < lo_kmh < hi_kmh) or not (step_kmh > 0):
         raise ParameterError(f"need 0 < lo_kmh < hi_kmh and step_kmh > 0 (got {lo_kmh}, {hi_kmh}, {step_kmh})",
                              "lo_kmh")
-    path = resolve(fmu)
+    path = vehicle_fmu(fmu, fmi_version)
 
     def g(s: float) -> float:
         return least_damped(s, start_values, path).real
@@ -202,13 +219,14 @@ class ModeGrowth:
 
 
 def mode_growth(speed_kmh: float, duration: float = 40.0, amplitude: float = 2e-5,
-                start_values: Mapping[str, float] | None = None, fmu: Path | str | None = None) -> ModeGrowth:
+                start_values: Mapping[str, float] | None = None, fmu: Path | str | None = None, *,
+                fmi_version: int | str | None = None) -> ModeGrowth:
     """Start the FMU on the real part of the least-damped eigenvector (scaled so that its largest
     displacement is `amplitude`, m: small enough to stay in the smoothed friction zone), run it
     `duration` s at `speed_kmh` and fit the envelope of q1. In the linear range the FMU's rate
     must equal the eigenvalue's real part: a check of the time integration and the nonlinear
-    forces against the linearisation."""
-    path = resolve(fmu)
+    forces against the linearisation. fmi_version: as linear_system."""
+    path = vehicle_fmu(fmu, fmi_version)
     lam, V = np.linalg.eig(linear_system(speed_kmh, start_values, path).state_matrix())
     k = int(np.argmax(lam.real))
     phi = V[:, k] / V[np.argmax(np.abs(V[:NDOF, k])), k]
@@ -226,11 +244,13 @@ def mode_growth(speed_kmh: float, duration: float = 40.0, amplitude: float = 2e-
 
 
 def track_mode(speeds_kmh: Sequence[float], speed0_kmh: float, eigenvalue0: complex,
-               start_values: Mapping[str, float] | None = None, fmu: Path | str | None = None) -> np.ndarray:
+               start_values: Mapping[str, float] | None = None, fmu: Path | str | None = None, *,
+               fmi_version: int | str | None = None) -> np.ndarray:
     """Follow one eigenvalue through speed: starting from `eigenvalue0` at `speed0_kmh`, at each
     next speed (walking outwards from speed0 in both directions) take the eigenvalue with
     Im > 0 nearest the previous one. Returns a structured array speed_kmh, real_per_s,
     frequency_hz, in the order of `speeds_kmh`."""
+    fmu = vehicle_fmu(fmu, fmi_version)
     speeds = np.array(sorted(float(s) for s in speeds_kmh))
     out = {}
     for direction in (1, -1):

@@ -100,7 +100,7 @@ def cmd_stability(args: argparse.Namespace) -> int:
 
 
 def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
-    lc = linear_critical_speed(sv)
+    lc = linear_critical_speed(sv, fmi_version=args.fmi)
     print(f"linear critical speed  {lc.speed_kmh:.2f} km/h")
     print(f"hunting frequency      {lc.frequency_hz:.3f} Hz (eigenvalue {lc.eigenvalue.real:+.2e} "
           f"{lc.eigenvalue.imag:+.4f}i 1/s)")
@@ -110,10 +110,10 @@ def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
         (out / "linear.json").write_text(json.dumps(dict(
             critical_speed_kmh=float(lc.speed_kmh), hunting_frequency_hz=float(lc.frequency_hz),
             eigenvalue_real_per_s=float(lc.eigenvalue.real), eigenvalue_imag_per_s=float(lc.eigenvalue.imag),
-            set=sv), indent=2))
+            set=sv, fmi_version=f"{args.fmi}.0"), indent=2))
     na = nonlinear_analysis(top_kmh=args.top, bottom_kmh=args.bottom, up_from_kmh=args.up_from, step_kmh=args.step,
                             fine_step_kmh=args.fine_step or None, dwell=args.dwell, up_dwell=args.up_dwell,
-                            start_values=sv, kick=Kick(amplitude_m=args.kick), parallel=True)
+                            start_values=sv, kick=Kick(amplitude_m=args.kick), parallel=True, fmi_version=args.fmi)
     if out is not None:                     # written first: what follows only prints
         write_table(out / "continuation_down.csv", na.down)
         write_table(out / "continuation_up.csv", na.up)
@@ -140,11 +140,17 @@ def cmd_report(args: argparse.Namespace) -> int:
             path = make_report(out, duration=args.duration, speeds_kmh=speeds, dwell=args.dwell,
                                up_dwell=args.up_dwell, bottom_kmh=args.bottom, workers=args.workers,
                                scheduler=args.scheduler, start_values=parse_set(args.set),
-                               progress=progress_on(args), force=args.force)
+                               progress=progress_on(args), force=args.force, fmi_version=args.fmi)
         except EarlierResults as exc:
             raise UsageError(f"{exc} (--force to replace)") from None
     print(f"report: {path.resolve()}")
     return 0
+
+
+def add_fmi_version(p: argparse.ArgumentParser) -> None:
+    """The --fmi option: the FMI version of the vehicle FMU the analyses run (args.fmi, 2 or 3)."""
+    p.add_argument("--fmi", type=int, choices=(2, 3), default=2,
+                   help="FMI version of the vehicle FMU: 2 (build/RailVehicle.fmu) or 3 (build/fmi3/)")
 
 
 def add_stability_commands(sub) -> None:
@@ -187,6 +193,7 @@ def add_stability_commands(sub) -> None:
     t.add_argument("--up-dwell", type=positive(float), default=120.0, help="time per speed, upward [s] (default 120)")
     t.add_argument("--kick", type=positive(float), default=2e-4, help="upward disturbance: rail misalignment [m] (default 2e-4)")
     t.add_argument("--out", default=None, help="folder for the continuation CSVs (with --nonlinear)")
+    add_fmi_version(t)
     t.set_defaults(func=cmd_stability)
 
     r = sub.add_parser("report", help="the stability report with the paper's settings (OUT/report.md)",
@@ -204,4 +211,5 @@ def add_stability_commands(sub) -> None:
     add_progress(r)
     r.add_argument("--force", action="store_true",
                    help="replace the results of an earlier report in OUT made with other settings (else refused)")
+    add_fmi_version(r)
     r.set_defaults(func=cmd_report)
