@@ -259,7 +259,12 @@ $(BUILD)/tests/fmi_driver: $(DRIVER_SRC) | $(DEPS_STAMP)
 $(BUILD)/tests/fmi_driver_vg: $(DRIVER_SRC) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CWARN) -O1 -g $(FPCONTRACT) -I$(FMI_HEADERS) -o $@ $< $(DRIVER_LIBS)
-driver: $(BUILD)/tests/fmi_driver
+# the FMI 3.0 driver (trace and resume only), for the cross-platform check of the FMI 3.0 DLLs
+DRIVER3_SRC := tests/c/fmi3_driver.c
+$(BUILD)/tests/fmi3_driver: $(DRIVER3_SRC) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(CWARN) $(OPT) $(FPCONTRACT) -I$(FMI_HEADERS) -o $@ $< -ldl -lm
+driver: $(BUILD)/tests/fmi_driver $(BUILD)/tests/fmi3_driver
 
 # the same driver for Windows (LoadLibrary, Windows threads), run under wine by
 # tests/test_platforms.py in one wine prefix per build directory, created once (the slow part)
@@ -273,13 +278,16 @@ deps-win64:
 $(BUILD)/tests/fmi_driver.exe: $(DRIVER_SRC) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(WIN_CC) $(CWARN) $(OPT) $(FPCONTRACT) -I$(FMI_HEADERS) -static-libgcc -o $@ $<
+$(BUILD)/tests/fmi3_driver.exe: $(DRIVER3_SRC) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(WIN_CC) $(CWARN) $(OPT) $(FPCONTRACT) -I$(FMI_HEADERS) -static-libgcc -o $@ $<
 $(WINEPREFIX_DIR)/.ready:
 	@command -v $(WINE) >/dev/null 2>&1 || { echo "$(WINE) not found (Debian: wine64 wine, or \`make deps-win64\`)"; exit 1; }
 	@mkdir -p $(@D)
 	WINEPREFIX=$(WINEPREFIX_DIR) WINEARCH=win64 wineboot -i >/dev/null 2>&1 || true
 	WINEPREFIX=$(WINEPREFIX_DIR) $(WINE) cmd /c exit >/dev/null 2>&1
 	@touch $@
-driver-win64: $(BUILD)/tests/fmi_driver.exe $(if $(shell command -v $(WINE) 2>/dev/null),$(WINEPREFIX_DIR)/.ready)
+driver-win64: $(BUILD)/tests/fmi_driver.exe $(BUILD)/tests/fmi3_driver.exe $(if $(shell command -v $(WINE) 2>/dev/null),$(WINEPREFIX_DIR)/.ready)
 
 # every FMU and the driver with AddressSanitizer + UndefinedBehaviorSanitizer into build/san/;
 # the conformance tests run against it (python itself is not leak-checked; the C driver is)

@@ -2,7 +2,9 @@
 ones, for every FMU: system DLLs only, the same exported functions, and under wine the same
 results to the bit, for a run of a few seconds and for a state serialized on one platform and
 restored on the other, in both directions. The Windows build of the project's C driver
-(tests/c/fmi_driver.c) drives the DLLs; its Linux build the .so.
+(tests/c/fmi_driver.c) drives the DLLs; its Linux build the .so. The FMI 3.0 FMUs'
+binaries/x86_64-windows DLLs get the same run and state check through the FMI 3.0 driver
+(tests/c/fmi3_driver.c), against their binaries/x86_64-linux .so.
 
 Bit-identity across platforms holds because every operation the models use is correctly rounded
 in IEEE-754 arithmetic: the Bridge and the Track take sin, cos and exp from
@@ -27,8 +29,8 @@ import numpy as np
 import pytest
 
 import fmi2_ctypes as F
-from railfmu.core.fmu import fmu_path
-from scenarios import T1, T2, scenario_plan
+from railfmu.core.fmu import fmu_path, unzipped_fmu
+from scenarios import SCENARIOS, T1, T2, scenario_plan
 
 ROOT = Path(__file__).resolve().parents[1]
 BUILD = ROOT / "build"
@@ -127,14 +129,18 @@ def wine_server():
                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=60)
 
 
-def drive(exe: str, *args, timeout: float = 300) -> str:
+def drive(exe: str, *args, timeout: float = 300, driver: str = "fmi_driver") -> str:
+    """Run the C driver `driver` (fmi_driver, or fmi3_driver for FMI 3.0) built for linux or,
+    `exe` "wine", for Windows; its standard output."""
     if exe == "wine":
         require("wine not found", shutil.which("wine") is not None)
-        win = BUILD / "tests" / "fmi_driver.exe"
+        win = BUILD / "tests" / f"{driver}.exe"
         require(f"{win} is not built (make driver-win64)", win.exists())
         cmd = ["wine", str(win), *[win_path(a) if isinstance(a, Path) else a for a in args]]
     else:
-        cmd = [str(BUILD / "tests" / "fmi_driver"), *[str(a) for a in args]]
+        linux = BUILD / "tests" / driver
+        require(f"{linux} is not built (make driver)", linux.exists())
+        cmd = [str(linux), *[str(a) for a in args]]
     # output through files, not pipes: wine's helper processes inherit the descriptors and would
     # keep a pipe open until the wineserver stops
     with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
@@ -179,6 +185,63 @@ def test_win64_under_wine_passes_the_c_drivers_checks(fmu, tmp_path):
     assert "callbacks: ok" in drive("wine", "callbacks", dll(fmu), plan)
     assert "threads: 4 instances bit-identical" in drive("wine", "threads", dll(fmu), plan, "4", "200")
     assert "state: ok" in drive("wine", "state", dll(fmu), plan)
+
+
+# ------------------------------------------------------------ FMI 3.0 under wine ----
+
+@pytest.fixture(scope="module", params=["RailVehicle", "Bridge", "Track"])
+def fmu3(request) -> tuple[Path, str]:
+    """(the FMI 3.0 FMU's extracted folder, its model identifier), with its x86_64-windows DLL."""
+    path = fmu_path(request.param, fmi_version=3)
+    names = zipfile.ZipFile(path).namelist()
+    require(f"{path} has no binaries/x86_64-windows",
+            f"binaries/x86_64-windows/{request.param}.dll" in names)
+    d = Path(unzipped_fmu(path))
+    return d, request.param
+
+
+def test_fmi3_win64_exports_what_the_so_does_and_needs_system_dlls_only(fmu3):
+    d, ident = fmu3
+    exports, imports = dll_exports_and_imports(d / "binaries" / "x86_64-windows" / f"{ident}.dll")
+    assert imports and all(SYSTEM_DLL.fullmatch(i) for i in imports), imports
+    linux = so_exports(d / "binaries" / "x86_64-linux" / f"{ident}.so")
+    assert {"fmi3InstantiateCoSimulation", "fmi3DoStep", "fmi3SerializeFMUState"} <= linux
+    assert exports == linux, (exports ^ linux)
+
+
+def test_fmi3_win64_under_wine_gives_the_linux_results_bit_for_bit(fmu3, tmp_path):
+    """The FMI 3.0 DLL and .so on the scenario the FMI 2.0 check runs: every Float64 value
+    (arrays whole) after every step from 1 s to 3 s and the state serialized at 1 s are the same
+    bytes on both platforms; each platform's state continues on the other to the same values;
+    and the values are those the FMI 2.0 FMU gives, variable by variable (value reference)."""
+    d, ident = fmu3
+    so, win = d / "binaries" / "x86_64-linux" / f"{ident}.so", d / "binaries" / "x86_64-windows" / f"{ident}.dll"
+    start, inputs = SCENARIOS[ident]
+    plan = tmp_path / f"{ident}.plan3"
+    plan.write_text(fmu_plan.plan3_text(d / "modelDescription.xml", start=start, inputs=inputs))
+    lin_state, lin_out = tmp_path / "linux.state", tmp_path / "linux.out"
+    win_state, win_out = tmp_path / "win.state", tmp_path / "win.out"
+    drive("linux", "trace", so, plan, T1, T2, lin_state, lin_out, driver="fmi3_driver")
+    drive("wine", "trace", win, plan, str(T1), str(T2), win_state, win_out, driver="fmi3_driver")
+    fmu2 = F.FMU(fmu_path(ident))
+    n_steps = int(round((T2 - T1) / fmu2.step))
+    a, b = np.fromfile(lin_out), np.fromfile(win_out)
+    assert a.size == n_steps * len(fmu2.reals()) and np.all(np.isfinite(a))
+    assert np.count_nonzero(np.ptp(a.reshape(n_steps, -1), axis=0)) > 10   # the outputs do move
+    differ = np.flatnonzero(a.view(np.uint64) != b.view(np.uint64))
+    assert differ.size == 0, f"{differ.size} of {a.size} values differ, by up to {np.max(np.abs(a - b)):.3g}"
+    assert lin_state.read_bytes() == win_state.read_bytes() and lin_state.stat().st_size > 0
+    drive("wine", "resume", win, plan, lin_state, str(T1), str(T2), tmp_path / "lin_on_win.out", driver="fmi3_driver")
+    drive("linux", "resume", so, plan, win_state, T1, T2, tmp_path / "win_on_lin.out", driver="fmi3_driver")
+    for f in ("lin_on_win.out", "win_on_lin.out"):
+        assert (tmp_path / f).read_bytes() == lin_out.read_bytes(), f
+    # the same numbers as the FMI 2.0 FMU's (its driver writes every Real in value-reference order)
+    drive("linux", "trace", fmu2.so, scenario_plan(fmu2, tmp_path), T1, T2, tmp_path / "fmi2.state",
+          tmp_path / "fmi2.out")
+    vrs = [int(x) + k for line in plan.read_text().splitlines() if line.startswith("float64 ")
+           for x, n in [line.split()[1:3]] for k in range(int(n))]
+    by_vr = a.reshape(n_steps, -1)[:, np.argsort(vrs, kind="stable")]
+    assert by_vr.tobytes() == np.fromfile(tmp_path / "fmi2.out").tobytes()
 
 
 # ------------------------------------------------------------------- portable math ----

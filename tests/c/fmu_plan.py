@@ -52,6 +52,41 @@ def plan_text(path: Path | str, start: Mapping[str, float] | None = None,
     return "\n".join(lines) + "\n"
 
 
+def plan3_text(path: Path | str, start: Mapping[str, float] | None = None,
+               inputs: Mapping[str, tuple[float, float]] | None = None) -> str:
+    """The plan of tests/c/fmi3_driver.c for the FMI 3.0 FMU (or model description) at `path`:
+    ``token``, ``step``, a ``float64 <vr> <n>`` line per Float64 variable (n elements), a
+    ``start <vr> <n> <x1> .. <xn>`` line per variable given in `start` (FMI 2.0 scalar names:
+    ``q_start[3]`` is element 3 of the array q_start, the other elements keep their start
+    values) and an ``input <vr> <a> <b>`` line per Real input in `inputs` (a + b t)."""
+    path = Path(path)
+    if path.suffix == ".fmu":
+        root = etree.fromstring(zipfile.ZipFile(path).read("modelDescription.xml"))
+    else:
+        root = etree.parse(str(path)).getroot()
+    de = root.find("DefaultExperiment")
+    step = float(de.get("stepSize")) if de is not None and de.get("stepSize") else 1e-3
+    lines = [f"token {root.get('instantiationToken')}", f"step {step!r}"]
+    arrays = {}
+    for v in root.find("ModelVariables"):
+        if not isinstance(v.tag, str) or v.tag != "Float64":
+            continue
+        dim = v.find("Dimension")
+        n = int(dim.get("start")) if dim is not None else 1
+        x0 = [float(x) for x in (v.get("start") or "").split()] or [0.0]
+        arrays[v.get("name")] = (v.get("valueReference"), n, x0 * n if len(x0) == 1 else x0)
+        lines.append(f"float64 {v.get('valueReference')} {n}")
+    values: dict[str, list[float]] = {}
+    for name, x in (start or {}).items():
+        base, k = (name, 0) if name in arrays else (name[:name.rindex("[")], int(name[name.rindex("[") + 1:-1]) - 1)
+        values.setdefault(base, list(arrays[base][2]))[k] = float(x)
+    for base, xs in values.items():
+        vr, n, _ = arrays[base]
+        lines.append(f"start {vr} {n} " + " ".join(repr(x) for x in xs))
+    lines += [f"input {arrays[name][0]} {float(a)!r} {float(b)!r}" for name, (a, b) in (inputs or {}).items()]
+    return "\n".join(lines) + "\n"
+
+
 if __name__ == "__main__":
     if len(sys.argv) not in (2, 3):
         sys.exit(__doc__)
