@@ -164,10 +164,16 @@ $(2)/fmi3/$(1)/$(1).so: $$($(1)_SRC) $$($(1)_HDR) $(FMI3_SRC) $(COMMON_HDR) $(2)
 	$$(CC) $$(CFLAGS_FMU) $(3) -I$(2)/fmi3/gen/$(1) -I$(2)/gen/$(1) -I$$($(1)_DIR) -Ifmu_src/common -I$$(FMI_HEADERS) \
 	    -shared -o $$@ $(FMI3_SRC) $$($(1)_SRC) -lm
 
+# documentation/index.html of the FMI 3.0 FMU, from its FMI 3.0 model description (its names, arrays)
+$(2)/fmi3/gen/$(1)/index.html: $(2)/fmi3/gen/$(1)/modelDescription.xml $(2)/fmi3/gen/$(1)/buildDescription.xml \
+    $(MODEL_DOC) fmu_src/tools/gen_fmu_doc.py | $(DEPS_STAMP)
+	$(PYTHON) fmu_src/tools/gen_fmu_doc.py $(2)/fmi3/gen/$(1)/modelDescription.xml $(MODEL_DOC) $$@ $(1) \
+	    $(2)/fmi3/gen/$(1)/buildDescription.xml
+
 $(2)/fmi3/$(1).fmu: $(2)/fmi3/$(1)/$(1).so $(4) $(2)/fmi3/gen/$(1)/modelDescription.xml $(2)/fmi3/gen/$(1)/buildDescription.xml \
-    $(2)/gen/$(1)/index.html fmu_src/tools/pack_fmu.py
+    $(2)/fmi3/gen/$(1)/index.html fmu_src/tools/pack_fmu.py
 	$(PYTHON) fmu_src/tools/pack_fmu.py $$@ $(1) $(2)/fmi3/gen/$(1)/modelDescription.xml $(2)/fmi3/$(1)/$(1).so \
-	    --fmi3 $(if $(4),--win64=$(4)) --doc=$(2)/gen/$(1)/index.html --build-description=$(2)/fmi3/gen/$(1)/buildDescription.xml \
+	    --fmi3 $(if $(4),--win64=$(4)) --doc=$(2)/fmi3/gen/$(1)/index.html --build-description=$(2)/fmi3/gen/$(1)/buildDescription.xml \
 	    $(FMI3_SRC) $(COMMON_HDR) $$($(1)_SRC) $$($(1)_HDR) $(2)/gen/$(1)/model_vars.h $(2)/fmi3/gen/$(1)/model_vars3.h \
 	    $$(call $(1)_GEN,$(2))
 endef

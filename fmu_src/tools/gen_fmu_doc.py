@@ -13,7 +13,13 @@ docs/model.md is read as plain Markdown of a small subset (headings, paragraphs,
 lists, tables, fenced code, block quotes, `code`, **bold**, *italic*, [links](#anchor)). The
 output is plain XHTML (well-formed XML), the same bytes for the same inputs.
 
-Usage: gen_fmu_doc.py modelDescription.xml docs/model.md OUT.html MODEL_IDENTIFIER
+An FMI 3.0 model description (fmiVersion="3.0", written by gen_fmi3.py) gives the FMI 3.0 page:
+its variables by their FMI 3.0 names, an array as one row with its dimension (``Float64[23]``),
+the dependencies of its <ModelStructure> (value references), its instantiation token, the FMI
+3.0 CoSimulation attributes, the sources listed in its build description (the optional fifth
+argument, sources/buildDescription.xml) and docs/model.md's "FMI 3.0" part of "Using the FMUs".
+
+Usage: gen_fmu_doc.py modelDescription.xml docs/model.md OUT.html MODEL_IDENTIFIER [buildDescription.xml]
 """
 from __future__ import annotations
 
@@ -30,6 +36,15 @@ CAPABILITY_ATTRIBUTES = (
     "maxOutputDerivativeOrder", "canRunAsynchronuously", "canBeInstantiatedOnlyOncePerProcess",
     "canNotUseMemoryManagementFunctions", "canGetAndSetFMUstate", "canSerializeFMUstate",
     "providesDirectionalDerivative")
+FMI3_PART = "FMI 3.0"                      # the part of COMMON only the FMI 3.0 pages include
+FMI3_CAPABILITY_ATTRIBUTES = (
+    "modelIdentifier", "needsExecutionTool", "canHandleVariableCommunicationStepSize", "maxOutputDerivativeOrder",
+    "canBeInstantiatedOnlyOncePerProcess", "canGetAndSetFMUState", "canSerializeFMUState",
+    "providesDirectionalDerivatives", "providesAdjointDerivatives", "providesPerElementDependencies",
+    "hasEventMode", "providesIntermediateUpdate", "mightReturnEarlyFromDoStep", "canReturnEarlyAfterIntermediateUpdate",
+    "providesEvaluateDiscreteStates")
+FMI3_TYPES = ("Float32", "Float64", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64",
+              "Boolean", "String", "Binary", "Enumeration", "Clock")
 
 CSS = """body { font-family: sans-serif; max-width: 62em; margin: 2em auto; padding: 0 1em; line-height: 1.45; }
 table { border-collapse: collapse; margin: 0.8em 0; }
@@ -187,7 +202,46 @@ def unit_of(sv, typedefs) -> tuple[str, str]:
     return unit or "", display or ""
 
 
+def is_fmi3(root) -> bool:
+    return root.get("fmiVersion", "").startswith("3")
+
+
+def unit_of3(v, typedefs) -> tuple[str, str]:
+    """(unit, display unit) of an FMI 3.0 variable, from its own attributes or its declared type."""
+    unit, display = v.get("unit"), v.get("displayUnit")
+    dt = typedefs.get(v.get("declaredType"))
+    if dt is not None:
+        unit = unit or dt.get("unit")
+        display = display or dt.get("displayUnit")
+    return unit or "", display or ""
+
+
+def variables3(root) -> list[dict]:
+    """The variables of an FMI 3.0 model description; an array's type shows its dimensions."""
+    tdefs = root.find("TypeDefinitions")
+    typedefs = {t.get("name"): t for t in (tdefs if tdefs is not None else []) if isinstance(t.tag, str)}
+    vs = [v for v in root.find("ModelVariables") if isinstance(v.tag, str) and v.tag in FMI3_TYPES]
+    names = {v.get("valueReference"): v.get("name") for v in vs}
+    deps = {}
+    structure = root.find("ModelStructure")
+    for u in (structure.findall("Output") if structure is not None else []):
+        d = u.get("dependencies")
+        deps[u.get("valueReference")] = None if d is None else [names[k] for k in d.split()]
+    out = []
+    for v in vs:
+        dims = [d.get("start") or "?" for d in v.findall("Dimension")]
+        unit, display = unit_of3(v, typedefs)
+        out.append(dict(name=v.get("name"), causality=v.get("causality", "local"),
+                        variability=v.get("variability", "continuous"),
+                        type=v.tag + "".join(f"[{n}]" for n in dims), unit=unit, display=display,
+                        start=v.get("start", ""), min=v.get("min", ""), max=v.get("max", ""),
+                        description=v.get("description", ""), depends=deps.get(v.get("valueReference"), "n/a")))
+    return out
+
+
 def variables(root) -> list[dict]:
+    if is_fmi3(root):
+        return variables3(root)
     typedefs = {t.get("name"): t for t in root.iter("SimpleType")}
     svs = root.find("ModelVariables").findall("ScalarVariable")
     names = [sv.get("name") for sv in svs]
@@ -254,8 +308,9 @@ def variable_tables(vs: list[dict]) -> list[str]:
 
 # ------------------------------------------------------------------ the page ----
 
-def page(md_path: str, doc_path: str, identifier: str) -> str:
+def page(md_path: str, doc_path: str, identifier: str, build_path: str | None = None) -> str:
     root = etree.parse(md_path).getroot()
+    fmi3 = is_fmi3(root)
     cs = root.find("CoSimulation")
     if cs is None or cs.get("modelIdentifier") != identifier:
         raise ValueError(f"{md_path}: CoSimulation modelIdentifier is not {identifier!r}")
@@ -265,7 +320,7 @@ def page(md_path: str, doc_path: str, identifier: str) -> str:
     if len(own) != 1:
         raise ValueError(f"{doc_path}: needs one second-level section titled '... ({identifier})', found {own}")
     common = parts(doc.get(COMMON, []))
-    missing = [p for p in COMMON_PARTS if p not in common]
+    missing = [p for p in COMMON_PARTS + ((FMI3_PART,) if fmi3 else ()) if p not in common]
     if missing:
         raise ValueError(f"{doc_path}: section '{COMMON}' lacks {missing}")
     model_lines = [f"## {own[0]}"] + doc[own[0]]
@@ -276,7 +331,8 @@ def page(md_path: str, doc_path: str, identifier: str) -> str:
 
     name = root.get("modelName", identifier)
     head = [("model identifier", identifier), ("FMI version", root.get("fmiVersion", "")),
-            ("version", root.get("version", "")), ("GUID", root.get("guid", "")),
+            ("version", root.get("version", "")),
+            ("instantiation token", root.get("instantiationToken", "")) if fmi3 else ("GUID", root.get("guid", "")),
             ("generated", root.get("generationDateAndTime", "")), ("generation tool", root.get("generationTool", "")),
             ("author", root.get("author", "")), ("license", root.get("license", ""))]
     out = ['<?xml version="1.0" encoding="UTF-8"?>', "<!DOCTYPE html>",
@@ -299,8 +355,9 @@ def page(md_path: str, doc_path: str, identifier: str) -> str:
     out += variable_tables(variables(root))
 
     out.append('<h2 id="capabilities">Capabilities</h2>')
+    attributes = FMI3_CAPABILITY_ATTRIBUTES if fmi3 else CAPABILITY_ATTRIBUTES
     out.append("<table><tr><th>CoSimulation attribute</th><th>value</th></tr>"
-               + "".join(f"<tr>{cell(a)}{cell(cs.get(a))}</tr>" for a in CAPABILITY_ATTRIBUTES if cs.get(a) is not None)
+               + "".join(f"<tr>{cell(a)}{cell(cs.get(a))}</tr>" for a in attributes if cs.get(a) is not None)
                + "</table>")
     cats = [(c.get("name"), c.get("description", "")) for c in root.iter("Category")]
     if cats:
@@ -311,10 +368,18 @@ def page(md_path: str, doc_path: str, identifier: str) -> str:
         out.append("<p>Default experiment: " + html.escape(", ".join(f"{k} = {v}" for k, v in de.attrib.items()),
                                                            quote=False) + ".</p>")
     srcs = [f.get("name") for f in cs.iter("File")]
+    if build_path is not None:
+        srcs += [f.get("name") for f in etree.parse(build_path).getroot().iter("SourceFile")]
     if srcs:
         out.append("<p>C sources (in <code>sources/</code>, to build the FMU on another platform): "
                    + ", ".join(f"<code>{html.escape(s)}</code>" for s in srcs) + ".</p>")
+    if fmi3:
+        out.append("<p>This is the FMI 3.0 FMU of the model. The capabilities are written for its FMI 2.0 "
+                   "interface (the same model code, stepper and checks); what differs in FMI 3.0 follows them.</p>")
     out += markdown(common["Capabilities"][1:], anchors)
+    if fmi3:
+        out.append('<h3 id="fmi-30">FMI 3.0</h3>')
+        out += markdown(common[FMI3_PART][1:], anchors)
 
     out.append('<h2 id="coupling">Coupling</h2>')
     out += markdown(common["Coupling"][1:], anchors)
@@ -323,11 +388,11 @@ def page(md_path: str, doc_path: str, identifier: str) -> str:
 
 
 def main(argv: list[str]) -> int:
-    if len(argv) != 4:
+    if len(argv) not in (4, 5):
         sys.exit(__doc__)
-    md_path, doc_path, out_path, identifier = argv
+    md_path, doc_path, out_path, identifier = argv[:4]
     try:
-        text = page(md_path, doc_path, identifier)
+        text = page(md_path, doc_path, identifier, argv[4] if len(argv) == 5 else None)
         etree.fromstring(text.encode("utf-8"))  # well-formed, or no page
     except (ValueError, etree.XMLSyntaxError) as exc:
         sys.exit(f"gen_fmu_doc.py: {exc}")
