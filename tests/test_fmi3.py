@@ -463,6 +463,9 @@ def test_a_discarded_step_returns_fmi3discard_with_its_last_successful_time(vehi
     assert st == DISCARD, s.messages()[-2:]
     assert t <= last < t + H
     assert any(f"last successful time {last:.9g}" in m for m in s.messages())
+    # the model's own message names the FMI 3.0 call it answers, as the layer's messages do
+    assert any(m.startswith("fmi3DoStep: ") and "last successful time" in m for m in s.messages()), s.messages()[-2:]
+    assert not any("fmi2" in m for m in s.messages())
     assert all(np.isfinite(s.all_float64()))
     st, discarded = s.get_state()
     assert st == OK
@@ -471,6 +474,15 @@ def test_a_discarded_step_returns_fmi3discard_with_its_last_successful_time(vehi
     assert s.lib.fmi3SetFMUState(s.c, at_start) == OK
     assert run_to_discard() == (DISCARD, t, last)        # the restored state runs the same way again
     s.free()
+
+
+@pytest.mark.parametrize("name", ["RailVehicle", "Bridge", "Track"])
+def test_the_fmi3_binaries_hold_no_fmi2_text(name):
+    """Every message text in an FMI 3.0 binary, the models' own discard messages included, names
+    FMI 3.0 calls: the models take the function names' prefix from the layer (fmu_api)."""
+    so = Path(unzipped_fmu(F3.fmi3_path(name))) / "binaries" / "x86_64-linux" / f"{name}.so"
+    data = so.read_bytes()
+    assert b"fmi3DoStep" in data and b"%sDoStep: " in data and b"fmi2" not in data
 
 
 def test_the_fmu_builds_from_its_sources_with_fmpy_and_runs_to_the_same_bits(tmp_path):

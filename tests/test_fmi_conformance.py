@@ -620,6 +620,7 @@ def test_discard_on_non_convergence_at_flange_impact_keeps_last_good_state(vehic
     assert s.status(F.DO_STEP_STATUS) == (F.OK, F.DISCARD)
     msg = [m for (st_, _, m) in s.log if st_ == F.DISCARD][-1]
     assert "did not converge" in msg and "maxIterations = 4" in msg and "t = " in msg
+    assert msg.startswith("fmi2DoStep: ")                 # the model's message names the FMI 2.0 call
     assert abs(s.get("time") - last) < 1e-12
     y = s.get_real(ys)[1]
     assert max(abs(x) for x in y) > 0.9 * d, y            # at the flange

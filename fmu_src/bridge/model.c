@@ -145,8 +145,8 @@ fmu_status model_do_step(fmu_instance *in, double H)
     bb_step(&lat, f0, f1);
     if (!bb_bounded(&vert, d->v) || !bb_bounded(&lat, d->v)) {
         fmu_log(in, FMU_DISCARD, FMU_LOG_ERROR,
-                "fmi2DoStep: the modal state became non-finite at t = %.9g s (H = %g s); state kept at the last "
-                "successful time %.9g s", in->s.time + H, H, in->s.time);
+                "%sDoStep: the modal state became non-finite at t = %.9g s (H = %g s); state kept at the last "
+                "successful time %.9g s", fmu_api(in), in->s.time + H, H, in->s.time);
         return FMU_DISCARD;
     }
     memcpy(&d->vert, &vert, sizeof vert);

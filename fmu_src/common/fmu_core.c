@@ -56,6 +56,11 @@ static void fmu_dealloc(const fmu_host *h, void *p)
     else free(p);
 }
 
+const char *fmu_api(const fmu_instance *in)
+{
+    return in && in->host.layer && in->host.layer->api ? in->host.layer->api : "fmi";
+}
+
 int fmu_log_enabled(const fmu_instance *in, unsigned category)
 {
     if (!in || !in->host.logger) return 0;

@@ -163,6 +163,10 @@ typedef struct fmu_instance {
  * logging is on and the category is enabled. */
 void fmu_log(const fmu_instance *in, fmu_status status, unsigned category, const char *fmt, ...) FMU_PRINTF(4, 5);
 int fmu_log_enabled(const fmu_instance *in, unsigned category);
+/* The prefix of the layer's function names, "fmi2" or "fmi3", for a model's message that names
+ * the call it answers ("%sDoStep: ..."): the FMI 2.0 messages keep their text, the FMI 3.0 ones
+ * name fmi3DoStep. Never NULL. */
+const char *fmu_api(const fmu_instance *in);
 /* Logs the message as an error and puts the instance in the error state (until Reset). */
 fmu_status fmu_fail(fmu_instance *in, const char *fmt, ...) FMU_PRINTF(2, 3);
 

@@ -141,8 +141,8 @@ fmu_status model_do_step(fmu_instance *in, double H)
      * cache in d->prof holds pure functions of the grid index, whatever it was asked) */
     if (!isfinite(x_end[0] + x_end[1] + x_end[2] + x_end[3]) || !compute_outputs(d, base, x_end, out)) {
         fmu_log(in, FMU_DISCARD, FMU_LOG_ERROR,
-                "fmi2DoStep: the rail motion at t = %.9g s (H = %g s, wheelset[1].x = %g m) is not finite; state "
-                "kept at the last successful time %.9g s", in->s.time + H, H, in->s.val[VR_wheelset_x(1)], in->s.time);
+                "%sDoStep: the rail motion at t = %.9g s (H = %g s, wheelset[1].x = %g m) is not finite; state "
+                "kept at the last successful time %.9g s", fmu_api(in), in->s.time + H, H, in->s.val[VR_wheelset_x(1)], in->s.time);
         return FMU_DISCARD;
     }
     memcpy(d->x_end, x_end, sizeof x_end);

@@ -294,7 +294,7 @@ static void adapt_accepted(void *ctx, double tau)
     track_contacts(c->in, c->t0 + tau, c->events);
 }
 
-/* fmi2DoStep with tolerance > 0: controlled steps (newmark.h, docs/model.md "Adaptive step") */
+/* DoStep with tolerance > 0: controlled steps (newmark.h, docs/model.md "Adaptive step") */
 static fmu_status adaptive_do_step(fmu_instance *in, double H)
 {
     ModelData *d = &in->s.d;
@@ -317,9 +317,9 @@ static fmu_status adaptive_do_step(fmu_instance *in, double H)
         if (c.der) read_inputs_at(d, in->s.val, c.der, done); /* the rail of the last good state */
         update_outputs(in);
         fmu_log(in, FMU_DISCARD, FMU_LOG_ERROR,
-                "fmi2DoStep: %s at t = %.9g s (v = %g m/s, step %g s, the smallest hMin allows; epsilon = %g N, "
+                "%sDoStep: %s at t = %.9g s (v = %g m/s, step %g s, the smallest hMin allows; epsilon = %g N, "
                 "maxIterations = %d); state kept at the last successful time %.9g s",
-                step_error(rc), in->s.time, d->p.v, d->s.h, d->eps, d->max_iterations, in->s.time);
+                fmu_api(in), step_error(rc), in->s.time, d->p.v, d->s.h, d->eps, d->max_iterations, in->s.time);
         return FMU_DISCARD;
     }
     in->s.time = t0 + H;
@@ -366,9 +366,9 @@ fmu_status model_do_step(fmu_instance *in, double H)
             if (der) read_inputs_at(d, in->s.val, der, (double)k * hs); /* the rail of the last good state */
             update_outputs(in);
             fmu_log(in, FMU_DISCARD, FMU_LOG_ERROR,
-                    "fmi2DoStep: %s at t = %.9g s (v = %g m/s, h = %g s, epsilon = %g N, maxIterations = %d); "
+                    "%sDoStep: %s at t = %.9g s (v = %g m/s, h = %g s, epsilon = %g N, maxIterations = %d); "
                     "state kept at the last successful time %.9g s",
-                    step_error(rc), t0 + (double)(k + 1) * hs, d->p.v, hs, d->eps, d->max_iterations, in->s.time);
+                    fmu_api(in), step_error(rc), t0 + (double)(k + 1) * hs, d->p.v, hs, d->eps, d->max_iterations, in->s.time);
             return FMU_DISCARD;
         }
         d->distance += d->p.v * hs;
