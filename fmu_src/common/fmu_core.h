@@ -37,6 +37,7 @@ typedef unsigned int fmu_vr;
 #define FMU_PREFIXED(name) FMU_PASTE(FMU_NAME_PREFIX, name)
 #define fmu_log FMU_PREFIXED(fmu_log)
 #define fmu_log_enabled FMU_PREFIXED(fmu_log_enabled)
+#define fmu_api FMU_PREFIXED(fmu_api)
 #define fmu_nonpositive_parameter FMU_PREFIXED(fmu_nonpositive_parameter)
 #define fmu_fail FMU_PREFIXED(fmu_fail)
 #define fmu_enter FMU_PREFIXED(fmu_enter)
