@@ -7,6 +7,9 @@
 - with FMI2_FUNCTION_PREFIX, the vehicle and the bridge compile into one C program (the project's
   C driver, linked with both) without clashing symbols, and that program, running the two coupled,
   gives what the shipped shared libraries give, bit for bit. Without the prefix the link fails.
+- likewise with FMI3_FUNCTION_PREFIX for the FMI 3.0 vehicle and bridge, linked with the FMI 3.0
+  driver (tests/c/fmi3_driver.c): each runs its scenario from the one program as its shipped
+  shared library does, bit for bit, outputs and serialized state.
 """
 from __future__ import annotations
 
@@ -21,8 +24,8 @@ import numpy as np
 import pytest
 
 import fmi2_ctypes as F
-from railfmu.core.fmu import fmu_path
-from scenarios import T1, T2, scenario_plan
+from railfmu.core.fmu import fmu_path, unzipped_fmu
+from scenarios import SCENARIOS, T1, T2, scenario_plan
 from test_stepper_regression import build_flags
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -72,22 +75,25 @@ def test_fmpy_builder_rebuilds_the_fmu_from_its_sources_bit_identically(name, tm
     assert outs["rebuilt"] == outs["shipped"]
 
 
-def compile_objects(fmu: F.FMU, out: Path, prefix: str | None, only: tuple[str, ...] = ()) -> list[Path]:
-    """The FMU's sources/ (or those named in `only`) compiled to object files, with
-    FMI2_FUNCTION_PREFIX=prefix if given."""
+def compile_objects(fmu: F.FMU | Path, out: Path, prefix: str | None, only: tuple[str, ...] = (),
+                    macro: str = "FMI2_FUNCTION_PREFIX") -> list[Path]:
+    """The sources/ of the FMU (an FMU object or an FMU file; or those named in `only`) compiled
+    to object files, with `macro`=prefix (FMI2_FUNCTION_PREFIX or FMI3_FUNCTION_PREFIX) if given."""
+    path = Path(fmu) if isinstance(fmu, (str, Path)) else fmu.path
     src = out / "sources"
-    with zipfile.ZipFile(fmu.path) as z:
+    with zipfile.ZipFile(path) as z:
         for n in z.namelist():
-            if n.startswith("sources/"):
+            if n.startswith("sources/") and n.endswith((".c", ".h")):
                 (src / Path(n).name).parent.mkdir(parents=True, exist_ok=True)
                 (src / Path(n).name).write_bytes(z.read(n))
-    cc, flags = build_flags(fmu.path)      # the compiler and flags of this build (CC, OPT, FP contract)
+    # the compiler and flags of this build (CC, OPT, FP contract), recorded beside the FMI 2.0 FMUs
+    cc, flags = build_flags(fmu_path(Path(path).stem))
     objs = []
     for c in sorted(src.glob("*.c")):
         if only and c.name not in only:
             continue
         o = out / (c.stem + ".o")
-        run([*cc, *flags, *([f"-DFMI2_FUNCTION_PREFIX={prefix}"] if prefix else []), f"-I{src}",
+        run([*cc, *flags, *([f"-D{macro}={prefix}"] if prefix else []), f"-I{src}",
              f"-I{fmi_headers()}", "-c", "-o", o, c])
         objs.append(o)
     return objs
@@ -134,3 +140,34 @@ def test_vehicle_and_bridge_compiled_with_prefixes_link_into_one_program(tmp_pat
     clash = subprocess.run([*cc, "-o", str(tmp_path / "clash"), *map(str, plain), "-lm", "-shared"],
                            capture_output=True, text=True)
     assert clash.returncode != 0 and "multiple definition" in clash.stderr and "fmi2DoStep" in clash.stderr
+
+
+def test_fmi3_vehicle_and_bridge_compiled_with_prefixes_link_into_one_program(tmp_path):
+    """The FMI 3.0 sources with FMI3_FUNCTION_PREFIX: both FMUs in one program with the FMI 3.0
+    driver, each giving its shipped library's outputs and serialized state on its scenario."""
+    names = ("RailVehicle", "Bridge")
+    fmus = {n: fmu_path(n, fmi_version=3) for n in names}
+    cc, flags = build_flags(fmu_path("RailVehicle"))
+    objs = [o for n in names for o in compile_objects(fmus[n], tmp_path / n, f"{n}_", macro="FMI3_FUNCTION_PREFIX")]
+    linked = tmp_path / "linked_driver3"
+    run([*cc, *flags, "-DDRIVER_LINKED=X(RailVehicle) X(Bridge)", f"-I{fmi_headers()}", "-o", linked,
+         ROOT / "tests" / "c" / "fmi3_driver.c", *objs, "-lm"])
+    shared_driver = Path(os.environ.get("RAILFMU_FMU_DIR", ROOT / "build")) / "tests" / "fmi3_driver"
+    if not shared_driver.exists():
+        pytest.fail(f"{shared_driver} is not built: run `make driver` (make test builds it)")
+    for n in names:
+        d = Path(unzipped_fmu(fmus[n]))
+        start, inputs = SCENARIOS[n]
+        plan = tmp_path / f"{n}.plan3"
+        plan.write_text(fmu_plan.plan3_text(d / "modelDescription.xml", start=start, inputs=inputs))
+        out = {}
+        for which, exe, so in (("linked", linked, n), ("shared", shared_driver,
+                                                         d / "binaries" / "x86_64-linux" / f"{n}.so")):
+            run([exe, "trace", so, plan, T1, T2, tmp_path / f"{n}-{which}.state", tmp_path / f"{n}-{which}.out"])
+            out[which] = ((tmp_path / f"{n}-{which}.out").read_bytes(), (tmp_path / f"{n}-{which}.state").read_bytes())
+        assert len(out["shared"][0]) > 1000 and out["linked"] == out["shared"], n
+    # the control: without the prefix the two FMUs' FMI 3.0 layers clash at link time
+    plain = [p for n in names for p in compile_objects(fmus[n], tmp_path / f"{n}-plain", None, ("fmi3_cs.c", "model.c"))]
+    clash = subprocess.run([*cc, "-o", str(tmp_path / "clash"), *map(str, plain), "-lm", "-shared"],
+                           capture_output=True, text=True)
+    assert clash.returncode != 0 and "multiple definition" in clash.stderr and "fmi3DoStep" in clash.stderr

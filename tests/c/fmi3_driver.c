@@ -17,7 +17,11 @@
  *   start <vr> <n> <x1> .. <xn>    a whole variable set in Initialization Mode
  *   input <vr> <a> <b>             a scalar Float64 input set to a + b t before every step
  * Every call is checked: a failed check prints what failed and exits 1; an error message from the
- * FMU's logger counts as a failure too. */
+ * FMU's logger counts as a failure too.
+ *
+ * Built with -DDRIVER_LINKED='X(RailVehicle) X(Bridge)' and linked with those FMUs' sources, each
+ * compiled with -DFMI3_FUNCTION_PREFIX=<identifier>_, the driver takes an identifier for SO and
+ * calls the prefixed functions linked into it. */
 #if defined(__MINGW32__) && !defined(__USE_MINGW_ANSI_STDIO)
 #define __USE_MINGW_ANSI_STDIO 1 /* C99 printf (%zu) */
 #endif
@@ -47,7 +51,10 @@
 
 /* ------------------------------------------------------------------------ the FMU's API ---- */
 typedef void (*any_fn)(void);
-#ifdef _WIN32
+#if defined(DRIVER_LINKED)
+typedef void *lib_handle; /* nothing to load */
+static void lib_close(lib_handle lib) { (void)lib; }
+#elif defined(_WIN32)
 typedef HMODULE lib_handle;
 static lib_handle lib_open(const char *path) { return LoadLibraryA(path); }
 static any_fn lib_symbol(lib_handle lib, const char *name)
@@ -73,48 +80,54 @@ static void lib_close(lib_handle lib) { dlclose(lib); }
 static const char *lib_error(void) { return dlerror(); }
 #endif
 
+/* the functions the driver calls, X(a, name) for fmi3<name> */
+#define API_FUNCTIONS(X, a)                                                                                 \
+    X(a, InstantiateCoSimulation) X(a, FreeInstance) X(a, EnterInitializationMode)                          \
+    X(a, ExitInitializationMode) X(a, GetFloat64) X(a, SetFloat64) X(a, DoStep) X(a, GetFMUState)            \
+    X(a, SetFMUState) X(a, FreeFMUState) X(a, SerializedFMUStateSize) X(a, SerializeFMUState)                \
+    X(a, DeserializeFMUState)
+
+#define MEMBER(a, name) fmi3##name##TYPE *name;
 typedef struct {
     lib_handle lib;
-    fmi3InstantiateCoSimulationTYPE *InstantiateCoSimulation;
-    fmi3FreeInstanceTYPE *FreeInstance;
-    fmi3EnterInitializationModeTYPE *EnterInitializationMode;
-    fmi3ExitInitializationModeTYPE *ExitInitializationMode;
-    fmi3GetFloat64TYPE *GetFloat64;
-    fmi3SetFloat64TYPE *SetFloat64;
-    fmi3DoStepTYPE *DoStep;
-    fmi3GetFMUStateTYPE *GetFMUState;
-    fmi3SetFMUStateTYPE *SetFMUState;
-    fmi3FreeFMUStateTYPE *FreeFMUState;
-    fmi3SerializedFMUStateSizeTYPE *SerializedFMUStateSize;
-    fmi3SerializeFMUStateTYPE *SerializeFMUState;
-    fmi3DeserializeFMUStateTYPE *DeserializeFMUState;
+    API_FUNCTIONS(MEMBER, unused)
 } api;
 
-#define LOAD(a, name)                                                                    \
-    do {                                                                                 \
-        any_fn f_ = lib_symbol((a)->lib, "fmi3" #name);                                  \
-        CHECK(f_ != NULL, "fmi3" #name " is not exported");                              \
-        memcpy(&(a)->name, &f_, sizeof f_);                                              \
-    } while (0)
+#ifdef DRIVER_LINKED
+/* the prefixed functions of the FMUs linked in */
+#define DECLARE_ONE(id, name) fmi3##name##TYPE id##_fmi3##name;
+#define DECLARE_FMU(id) API_FUNCTIONS(DECLARE_ONE, id)
+#define X DECLARE_FMU
+DRIVER_LINKED
+#undef X
+#define LINK_ONE(id, name) a->name = id##_fmi3##name;
+#define LINK_FMU(id)                                \
+    if (strcmp(so, #id) == 0) {                     \
+        API_FUNCTIONS(LINK_ONE, id)                 \
+        return;                                     \
+    }
+#else
+#define LOAD(a, name)                                                       \
+    do {                                                                    \
+        any_fn f_ = lib_symbol((a)->lib, "fmi3" #name);                     \
+        CHECK(f_ != NULL, "fmi3" #name " is not exported");                 \
+        memcpy(&(a)->name, &f_, sizeof f_);                                 \
+    } while (0);
+#endif
 
 static void load_api(api *a, const char *so)
 {
     memset(a, 0, sizeof *a);
+#ifdef DRIVER_LINKED
+#define X LINK_FMU
+    DRIVER_LINKED
+#undef X
+    CHECK(0, "%s is not linked into this driver", so);
+#else
     a->lib = lib_open(so);
     CHECK(a->lib != NULL, "cannot load %s: %s", so, lib_error());
-    LOAD(a, InstantiateCoSimulation);
-    LOAD(a, FreeInstance);
-    LOAD(a, EnterInitializationMode);
-    LOAD(a, ExitInitializationMode);
-    LOAD(a, GetFloat64);
-    LOAD(a, SetFloat64);
-    LOAD(a, DoStep);
-    LOAD(a, GetFMUState);
-    LOAD(a, SetFMUState);
-    LOAD(a, FreeFMUState);
-    LOAD(a, SerializedFMUStateSize);
-    LOAD(a, SerializeFMUState);
-    LOAD(a, DeserializeFMUState);
+    API_FUNCTIONS(LOAD, a)
+#endif
 }
 
 /* ----------------------------------------------------------------------------- the plan ---- */
