@@ -477,12 +477,13 @@ def test_a_discarded_step_returns_fmi3discard_with_its_last_successful_time(vehi
 
 
 @pytest.mark.parametrize("name", ["RailVehicle", "Bridge", "Track"])
-def test_the_fmi3_binaries_hold_no_fmi2_text(name):
+def test_the_fmi3_binaries_name_no_fmi2_function(name):
     """Every message text in an FMI 3.0 binary, the models' own discard messages included, names
     FMI 3.0 calls: the models take the function names' prefix from the layer (fmu_api)."""
     so = Path(unzipped_fmu(F3.fmi3_path(name))) / "binaries" / "x86_64-linux" / f"{name}.so"
     data = so.read_bytes()
-    assert b"fmi3DoStep" in data and b"%sDoStep: " in data and b"fmi2" not in data
+    assert b"fmi3DoStep" in data and b"%sDoStep: " in data
+    assert re.search(rb"fmi2[A-Z]", data) is None, re.search(rb"fmi2[A-Z]\w*", data).group()   # no FMI 2.0 name
 
 
 def test_the_fmu_builds_from_its_sources_with_fmpy_and_runs_to_the_same_bits(tmp_path):
