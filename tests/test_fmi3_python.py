@@ -3,6 +3,7 @@ instance layer (FMI3Instance: arrays behind scalar names, discards, states) and 
 give the same numbers to the bit, and the same errors."""
 from __future__ import annotations
 
+import csv
 import json
 import subprocess
 import sys
@@ -171,3 +172,26 @@ def test_cli_stability_with_fmi_3_prints_what_fmi_2_prints(vehicle3, tmp_path):
         assert r.returncode == 0, r.stderr
         out[v] = r.stdout
     assert out["2"] == out["3"] and "linear critical speed" in out["2"]
+
+
+def test_cli_report_with_fmi_3_gives_the_fmi_2_numbers_and_states_its_version(vehicle3, tmp_path):
+    """A short report (two sweep speeds, 12 s per speed, one speed step down) with each version,
+    run side by side: the linear curve, the three continuations and the sweep's rows are the same
+    (the sweep's elapsed time aside), and each report names the FMI version it ran."""
+    args = ["report", "--speeds", "290:300:10", "--duration", "12", "--dwell", "12", "--up-dwell", "12",
+            "--bottom", "290", "--workers", "1"]
+    runs = {v: subprocess.Popen([sys.executable, "-m", "railfmu", *args, "--fmi", v, "--out", str(tmp_path / v)],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=REPO)
+            for v in ("2", "3")}
+    for v, p in runs.items():
+        out, err = p.communicate(timeout=900)
+        assert p.returncode == 0, err[-2000:]
+        text = (tmp_path / v / "report.md").read_text()
+        assert f", FMI {v}.0) on " in text
+    for name in ("linear.csv", "continuation_down.csv", "continuation_up.csv", "continuation_down_2x_dwell.csv"):
+        a = (tmp_path / "2" / name).read_bytes()
+        assert a == (tmp_path / "3" / name).read_bytes() and a.count(b"\n") > 2, name
+    rows = {v: list(csv.DictReader(open(tmp_path / v / "sweep" / "sweep.csv"))) for v in ("2", "3")}
+    assert len(rows["2"]) == 2
+    for a, b in zip(rows["2"], rows["3"]):
+        assert {k: x for k, x in a.items() if k != "elapsed_s"} == {k: x for k, x in b.items() if k != "elapsed_s"}
