@@ -420,7 +420,7 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
                 dwell: float = 60.0, up_dwell: float = 120.0, bottom_kmh: float = 60.0, step_kmh: float = 10.0,
                 fine_step_kmh: float = 2.0, workers: int | None = None, scheduler: str | None = None,
                 start_values: Mapping[str, float] | None = None, fmu: Path | str | None = None,
-                progress: bool = True, force: bool = False, fmi_version: int | str | None = None) -> Path:
+                progress: bool = True, force: bool = False, *, fmi_version: int | str | None = None) -> Path:
     """Run every analysis and write DIR/report.md with its figures; returns the report's path.
 
     duration: simulated time per sweep speed (s; the paper: 1-3 minutes). speeds_kmh: the sweep.
