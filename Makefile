@@ -164,10 +164,16 @@ $(2)/fmi3/$(1)/$(1).so: $$($(1)_SRC) $$($(1)_HDR) $(FMI3_SRC) $(COMMON_HDR) $(2)
 	$$(CC) $$(CFLAGS_FMU) $(3) -I$(2)/fmi3/gen/$(1) -I$(2)/gen/$(1) -I$$($(1)_DIR) -Ifmu_src/common -I$$(FMI_HEADERS) \
 	    -shared -o $$@ $(FMI3_SRC) $$($(1)_SRC) -lm
 
+# documentation/index.html of the FMI 3.0 FMU, from its FMI 3.0 model description (its names, arrays)
+$(2)/fmi3/gen/$(1)/index.html: $(2)/fmi3/gen/$(1)/modelDescription.xml $(2)/fmi3/gen/$(1)/buildDescription.xml \
+    $(MODEL_DOC) fmu_src/tools/gen_fmu_doc.py | $(DEPS_STAMP)
+	$(PYTHON) fmu_src/tools/gen_fmu_doc.py $(2)/fmi3/gen/$(1)/modelDescription.xml $(MODEL_DOC) $$@ $(1) \
+	    $(2)/fmi3/gen/$(1)/buildDescription.xml
+
 $(2)/fmi3/$(1).fmu: $(2)/fmi3/$(1)/$(1).so $(4) $(2)/fmi3/gen/$(1)/modelDescription.xml $(2)/fmi3/gen/$(1)/buildDescription.xml \
-    $(2)/gen/$(1)/index.html fmu_src/tools/pack_fmu.py
+    $(2)/fmi3/gen/$(1)/index.html fmu_src/tools/pack_fmu.py
 	$(PYTHON) fmu_src/tools/pack_fmu.py $$@ $(1) $(2)/fmi3/gen/$(1)/modelDescription.xml $(2)/fmi3/$(1)/$(1).so \
-	    --fmi3 $(if $(4),--win64=$(4)) --doc=$(2)/gen/$(1)/index.html --build-description=$(2)/fmi3/gen/$(1)/buildDescription.xml \
+	    --fmi3 $(if $(4),--win64=$(4)) --doc=$(2)/fmi3/gen/$(1)/index.html --build-description=$(2)/fmi3/gen/$(1)/buildDescription.xml \
 	    $(FMI3_SRC) $(COMMON_HDR) $$($(1)_SRC) $$($(1)_HDR) $(2)/gen/$(1)/model_vars.h $(2)/fmi3/gen/$(1)/model_vars3.h \
 	    $$(call $(1)_GEN,$(2))
 endef
@@ -259,7 +265,12 @@ $(BUILD)/tests/fmi_driver: $(DRIVER_SRC) | $(DEPS_STAMP)
 $(BUILD)/tests/fmi_driver_vg: $(DRIVER_SRC) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CWARN) -O1 -g $(FPCONTRACT) -I$(FMI_HEADERS) -o $@ $< $(DRIVER_LIBS)
-driver: $(BUILD)/tests/fmi_driver
+# the FMI 3.0 driver (trace and resume only), for the cross-platform check of the FMI 3.0 DLLs
+DRIVER3_SRC := tests/c/fmi3_driver.c
+$(BUILD)/tests/fmi3_driver: $(DRIVER3_SRC) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(CWARN) $(OPT) $(FPCONTRACT) -I$(FMI_HEADERS) -o $@ $< -ldl -lm
+driver: $(BUILD)/tests/fmi_driver $(BUILD)/tests/fmi3_driver
 
 # the same driver for Windows (LoadLibrary, Windows threads), run under wine by
 # tests/test_platforms.py in one wine prefix per build directory, created once (the slow part)
@@ -273,13 +284,16 @@ deps-win64:
 $(BUILD)/tests/fmi_driver.exe: $(DRIVER_SRC) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(WIN_CC) $(CWARN) $(OPT) $(FPCONTRACT) -I$(FMI_HEADERS) -static-libgcc -o $@ $<
+$(BUILD)/tests/fmi3_driver.exe: $(DRIVER3_SRC) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(WIN_CC) $(CWARN) $(OPT) $(FPCONTRACT) -I$(FMI_HEADERS) -static-libgcc -o $@ $<
 $(WINEPREFIX_DIR)/.ready:
 	@command -v $(WINE) >/dev/null 2>&1 || { echo "$(WINE) not found (Debian: wine64 wine, or \`make deps-win64\`)"; exit 1; }
 	@mkdir -p $(@D)
 	WINEPREFIX=$(WINEPREFIX_DIR) WINEARCH=win64 wineboot -i >/dev/null 2>&1 || true
 	WINEPREFIX=$(WINEPREFIX_DIR) $(WINE) cmd /c exit >/dev/null 2>&1
 	@touch $@
-driver-win64: $(BUILD)/tests/fmi_driver.exe $(if $(shell command -v $(WINE) 2>/dev/null),$(WINEPREFIX_DIR)/.ready)
+driver-win64: $(BUILD)/tests/fmi_driver.exe $(BUILD)/tests/fmi3_driver.exe $(if $(shell command -v $(WINE) 2>/dev/null),$(WINEPREFIX_DIR)/.ready)
 
 # every FMU and the driver with AddressSanitizer + UndefinedBehaviorSanitizer into build/san/;
 # the conformance tests run against it (python itself is not leak-checked; the C driver is)

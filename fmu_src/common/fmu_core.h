@@ -37,6 +37,7 @@ typedef unsigned int fmu_vr;
 #define FMU_PREFIXED(name) FMU_PASTE(FMU_NAME_PREFIX, name)
 #define fmu_log FMU_PREFIXED(fmu_log)
 #define fmu_log_enabled FMU_PREFIXED(fmu_log_enabled)
+#define fmu_api FMU_PREFIXED(fmu_api)
 #define fmu_nonpositive_parameter FMU_PREFIXED(fmu_nonpositive_parameter)
 #define fmu_fail FMU_PREFIXED(fmu_fail)
 #define fmu_enter FMU_PREFIXED(fmu_enter)
@@ -163,6 +164,10 @@ typedef struct fmu_instance {
  * logging is on and the category is enabled. */
 void fmu_log(const fmu_instance *in, fmu_status status, unsigned category, const char *fmt, ...) FMU_PRINTF(4, 5);
 int fmu_log_enabled(const fmu_instance *in, unsigned category);
+/* The prefix of the layer's function names, "fmi2" or "fmi3", for a model's message that names
+ * the call it answers ("%sDoStep: ..."): the FMI 2.0 messages keep their text, the FMI 3.0 ones
+ * name fmi3DoStep. Never NULL. */
+const char *fmu_api(const fmu_instance *in);
 /* Logs the message as an error and puts the instance in the error state (until Reset). */
 fmu_status fmu_fail(fmu_instance *in, const char *fmt, ...) FMU_PRINTF(2, 3);
 
