@@ -265,6 +265,9 @@ def test_report_text_after_a_resume_with_readable_cells():
     fresh = report._render(report_data(180.0, None))
     assert "Every number below was measured in this run.\n" in fresh and "| sweep | 0.1 |" in fresh
     assert "180 s is its upper end" in fresh
+    data = report_data(180.0, None)
+    data.settings["fine"] = None                  # make_report(fine_step_kmh=None): no refinement
+    assert "no refinement below the last hunting speed" in report._render(data)
 
 
 def test_report_time_histories_draw_the_flange_clearance_on_q1(monkeypatch):

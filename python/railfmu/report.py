@@ -646,8 +646,10 @@ def _render(r: ReportData) -> str:
         "amplitudes, frequencies and the motion class from the **last 10 s**. Data: `sweep/sweep.csv`.")
     add(f"- **Continuation down**: one FMU instance from {s['top']:g} to {s['bottom']:g} km/h in {s['step']:g} km/h steps, "
         f"**{s['dwell']:g} s per speed**, the state kept from speed to speed (tunable `v`), started with the paper's "
-        f"disturbance at {s['top']:g} km/h; the speeds below the last hunting one refined in {s['fine']:g} km/h steps from "
-        f"its saved FMU state. Repeated with **{2 * s['dwell']:g} s per speed**. Data: `continuation_down*.csv`.")
+        f"disturbance at {s['top']:g} km/h; "
+        + (f"the speeds below the last hunting one refined in {s['fine']:g} km/h steps from its saved FMU state. "
+           if s["fine"] else "no refinement below the last hunting speed. ")
+        + f"Repeated with **{2 * s['dwell']:g} s per speed**. Data: `continuation_down*.csv`.")
     k = s["kick"]
     add(f"- **Continuation up**: from straight running at {rows['speed_kmh'].min():g} km/h to {s['top']:g} km/h, "
         f"**{s['up_dwell']:g} s per speed**; every speed step begins with the same small disturbance, a lateral "
