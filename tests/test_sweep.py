@@ -425,3 +425,42 @@ def test_track_sweep_safety_figures_do_not_depend_on_the_output_interval(tmp_pat
         assert rows["max_YQ"][0] == ref["max_YQ"] and rows["max_YQ_2m_mean"][0] == ref["max_YQ_2m_mean"], dt
     with pytest.raises(ParameterError, match="smaller H"):
         yq_maxima(r.vehicles[0][::10], r.info["speed"], dur - win)
+
+
+def test_the_flange_column_is_text_in_the_csv_and_spelled_out_on_screen(tmp_path, vehicle_fmu):
+    """Hunting at 300 km/h reaches the flanges of all four wheelsets: the CSV holds '1 2 3 4' (a
+    spreadsheet reads text, not the number 1234), the table prints '1, 2, 3, 4', and a sweep
+    directory written with the old '1234' form still resumes and reads the same."""
+    out = tmp_path / "fl"
+    args = ("sweep", "--speeds", "300:300:10", "--duration", "30", "--window", "5", "--workers", "1",
+            "--no-progress", "--out", str(out))
+    r = subprocess.run(_cli(*args), env=_env(), capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert "1, 2, 3, 4" in r.stdout and "1234" not in r.stdout
+    header, rows = read_rows(out / CSV_NAME)
+    assert rows[0]["flange_wheelsets"] == "1 2 3 4"
+    assert read_sweep(out)["flange_wheelsets"][0] == "1234"
+    # the same directory as an earlier version wrote it, then resumed with one more speed
+    path = out / CSV_NAME
+    path.write_text(path.read_text().replace(",1 2 3 4,", ",1234,"))
+    res = sweep([290.0, 300.0], out, duration=30.0, window=5.0, workers=1, fmu=vehicle_fmu, progress=False)
+    by_speed = {r["speed_kmh"]: str(r["flange_wheelsets"]) for r in res}
+    assert by_speed[300.0] == "1234" and by_speed[290.0].isdigit()       # the old row, the new one
+    assert read_rows(path)[1][1]["flange_wheelsets"] == " ".join(by_speed[290.0])
+
+
+def test_a_warning_in_a_sweep_case_reaches_the_sweeping_process_with_its_case(monkeypatch):
+    """A case's warnings are not printed by the worker (with a source line, in a display the
+    caller does not control) but returned with its row and raised again by the sweep."""
+    import railfmu.analyses.sweep as sweep_module
+    import warnings
+
+    def warns(case, settings, fmu):
+        warnings.warn("the window holds a transient", RuntimeWarning)
+        return dict(case=case["case"], error="")
+    monkeypatch.setattr(sweep_module, "_run_case", warns)
+    row = sweep_module.run_case(dict(case="speed_kmh=250.0"), {}, "")
+    assert row["warnings"] == [(RuntimeWarning, "the window holds a transient")]
+    with pytest.warns(RuntimeWarning, match=r"^case speed_kmh=250.0: the window holds a transient$"):
+        sweep_module._rewarn(row)
+    assert "warnings" not in row

@@ -45,6 +45,7 @@ import sys
 import tempfile
 import threading
 import time
+import warnings
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
@@ -119,9 +120,31 @@ def _local_fmu(fmu: str | bytes) -> str:
     return str(fmu)
 
 
+#: the key of a row under which run_case returns the warnings its case raised (not a CSV column)
+WARNINGS_KEY = "warnings"
+
+
 def run_case(case: Mapping, settings: Mapping, fmu: str | bytes) -> dict:
     """Run one case and return its row (never raises for a failing simulation: the row then
-    carries the error). settings: duration, output_interval, window (s)."""
+    carries the error). settings: duration, output_interval, window (s). The warnings the case
+    raised are not shown in the worker (whose display the caller does not control) but returned
+    under WARNINGS_KEY as (category, message) pairs, for the sweeping process to raise again."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("default")     # each distinct warning once per case
+        row = _run_case(case, settings, fmu)
+    row[WARNINGS_KEY] = [(w.category, str(w.message)) for w in caught]
+    return row
+
+
+def _rewarn(row: dict) -> None:
+    """Raise again, in the sweeping process, the warnings a worker's case returned, each prefixed
+    with its case, so that they show as that process shows warnings (the CLI: one line)."""
+    for category, message in row.pop(WARNINGS_KEY, ()):
+        warnings.warn(f"case {row['case']}: {message}", category if isinstance(category, type) and
+                      issubclass(category, Warning) else UserWarning, stacklevel=2)
+
+
+def _run_case(case: Mapping, settings: Mapping, fmu: str | bytes) -> dict:
     t0 = time.perf_counter()
     row = dict(case=case["case"], speed_kmh=case["speed_kmh"], **case["params"], duration_s=settings["duration"])
     if "seed" in case:
@@ -342,6 +365,7 @@ def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
                         if row is None:
                             lost += 1
                         else:
+                            _rewarn(row)
                             append_row(f, header, row)
                         if bar is not None:
                             bar.update(1)

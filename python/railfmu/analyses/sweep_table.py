@@ -31,6 +31,26 @@ def columns(set_names: Sequence[str], track: bool = False) -> list[str]:
             + [n for n, _ in metrics_dtype(track) if n != "speed_kmh"] + ["elapsed_s", "error"])
 
 
+#: the text column of the wheelsets with flange contact
+FLANGE_COLUMN = "flange_wheelsets"
+
+
+def flange_cell(digits: str) -> str:
+    """The flange column as the CSV writes it: '1234' -> '1 2 3 4' (spaced, so that a spreadsheet
+    reads text, not the number 1234); '' stays ''."""
+    return " ".join(digits)
+
+
+def flange_digits(cell: str) -> str:
+    """The flange column as read from a CSV, either form: '1 2 3 4' (written now) or '1234'
+    (sweep directories written before the spaced form) -> '1234'."""
+    return "".join(ch for ch in cell if ch.isdigit())
+
+
+def _cell(name: str, x) -> str:
+    return flange_cell(str(x)) if name == FLANGE_COLUMN else format_cell(x)
+
+
 def format_cell(x) -> str:
     """A value as the sweep's CSV writes it: true/false, '' for nan, repr of a float."""
     if isinstance(x, (bool, np.bool_)):
@@ -70,7 +90,7 @@ def read_sweep(path: Path | str) -> np.ndarray:
     for name in header:
         if name in ("case", "error"):
             dt.append((name, object))
-        elif name in ("motion", "flange_wheelsets"):
+        elif name in ("motion", FLANGE_COLUMN):
             dt.append((name, "U9"))
         elif types.get(name) is bool:
             dt.append((name, bool))
@@ -82,7 +102,9 @@ def read_sweep(path: Path | str) -> np.ndarray:
     for k, r in enumerate(rows):
         for name, typ in dt:
             s = r.get(name, "") or ""
-            if typ is object or typ == "U9":
+            if name == FLANGE_COLUMN:
+                out[k][name] = flange_digits(s)
+            elif typ is object or typ == "U9":
                 out[k][name] = s
             elif typ is bool:
                 out[k][name] = s == "true"
@@ -148,7 +170,7 @@ def prepare_dir(out: Path, meta: dict, header: list[str], retry_failed: bool) ->
 def append_row(f, header: list[str], row: Mapping) -> None:
     """One row as one write to the open CSV file `f`, flushed and synced at once."""
     buf = io.StringIO()
-    csv.writer(buf, lineterminator="\n").writerow([format_cell(row.get(c, "")) for c in header])
+    csv.writer(buf, lineterminator="\n").writerow([_cell(c, row.get(c, "")) for c in header])
     f.write(buf.getvalue())      # one write per line
     f.flush()
     os.fsync(f.fileno())
@@ -162,5 +184,5 @@ def write_table(path: Path | str, rows: np.ndarray) -> Path:
         w = csv.writer(f, lineterminator="\n")
         w.writerow(names)
         for r in rows:
-            w.writerow([format_cell(r[n].item() if hasattr(r[n], "item") else r[n]) for n in names])
+            w.writerow([_cell(n, r[n].item() if hasattr(r[n], "item") else r[n]) for n in names])
     return path

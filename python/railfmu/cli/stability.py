@@ -15,7 +15,7 @@ from ..analyses.continuation import Kick, nonlinear_analysis
 from ..analyses.linear import linear_critical_speed
 from ..analyses.sweep import sweep
 from ..analyses.sweep_table import CSV_NAME, write_table
-from ..report import EarlierResults, make_report
+from ..report import EarlierResults, make_report, wheelsets_text
 from .common import (Terminated, UsageError, add_progress, add_seeds, add_speed_range, output_dir, parse_seeds, parse_set,
                      positive, progress_on, speed_range)
 
@@ -75,7 +75,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             return 128 + getattr(exc, "signum", signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT)
     order = sorted(range(len(rows)), key=lambda k: (rows["case"][k].split(";")[1:], rows["speed_kmh"][k]))
     track = "Wz_lateral" in (rows.dtype.names or ())
-    print(f"{'case':<40} {'motion':<9} {'max|q1| mm':>10} {'f Hz':>6} {'flange':>6}"
+    print(f"{'case':<40} {'motion':<9} {'max|q1| mm':>10} {'f Hz':>6} {'flange':>10}"
           + (f" {'Wz lat':>6} {'Wz vert':>7} {'max Y/Q':>7}" if track else ""))
     for k in order:
         r = rows[k]
@@ -83,7 +83,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             print(f"{r['case']:<40} failed: {r['error']}")
         else:
             print(f"{r['case']:<40} {r['motion']:<9} {r['max_abs_q1_mm']:10.4g} {r['crossing_frequency_hz']:6.3f} "
-                  f"{r['flange_wheelsets'] or '-':>6}"
+                  f"{wheelsets_text(r['flange_wheelsets']):>10}"
                   + (f" {r['Wz_lateral']:6.2f} {r['Wz_vertical']:7.2f} {r['max_YQ']:7.3f}" if track else ""))
     print(f"wrote {Path(args.out) / CSV_NAME} ({len(rows)} rows)")
     return 1 if any(rows["error"]) else 0
@@ -118,10 +118,10 @@ def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
         write_table(out / "continuation_down.csv", na.down)
         write_table(out / "continuation_up.csv", na.up)
     for name, rows in (("down", na.down), ("up", na.up)):
-        print(f"\ncontinuation {name}: {'speed km/h':>10} {'hunting':>8} {'max|q1| mm':>10} {'max|u| mm':>10} {'flange':>6}")
+        print(f"\ncontinuation {name}: {'speed km/h':>10} {'hunting':>8} {'max|q1| mm':>10} {'max|u| mm':>10} {'flange':>10}")
         for r in rows:
             print(f"{'':>18}{r['speed_kmh']:10g} {'yes' if r['hunting'] else 'no':>8} {r['max_abs_q1_mm']:10.4g} "
-                  f"{r['max_abs_u_mm']:10.4g} {r['flange_wheelsets'] or '-':>6}")
+                  f"{r['max_abs_u_mm']:10.4g} {wheelsets_text(r['flange_wheelsets']):>10}")
     c = na.critical
     fmt = lambda x: "-" if x is None else f"{x:g}"  # noqa: E731
     print(f"\nnonlinear critical speed {fmt(c.speed_kmh)} km/h (hunting gone at {fmt(c.down_first_quiet)} km/h)")
