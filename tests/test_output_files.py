@@ -128,3 +128,33 @@ def test_a_failed_sweep_case_keeps_its_numeric_cells_empty(written):
         rows = list(csv.DictReader(f))
     bad = [r for r in rows if r["error"]]
     assert len(bad) == 2 and all(r["max_abs_q1_mm"] == "" for r in bad)    # lambda = 0 is refused by the model
+
+
+#: unit suffixes of the key names (SI, as README "Command line" lists them; mm and km/h at the user's edge)
+UNIT_SUFFIXES = ("_m", "_mm", "_ms2", "_N", "_kN", "_s", "_hz", "_Hz", "_kmh", "_rad", "_m_s")
+
+
+def _keys(x, out: set[str]) -> set[str]:
+    if isinstance(x, dict):
+        for k, v in x.items():
+            out.add(k)
+            _keys(v, out)
+    elif isinstance(x, list):
+        for v in x:
+            _keys(v, out)
+    return out
+
+
+def test_amplitude_keys_name_their_units_in_summaries_and_sweep_columns(written):
+    """A largest absolute value (max_abs_*) is a dimensional figure: its name says its unit, in
+    summary.json of every command and in the sweep's columns alike (the track's body accelerations
+    in m/s² under the same names in both)."""
+    keys: set[str] = set()
+    for p in sorted(written.rglob("*.json")):
+        _keys(json.loads(p.read_text()), keys)
+    with open(written / "sweep" / "sweep.csv", newline="") as f:
+        keys |= set(next(csv.reader(f)))
+    amplitudes = sorted(k for k in keys if k.startswith("max_abs_"))
+    assert amplitudes and all(k.endswith(UNIT_SUFFIXES) for k in amplitudes), amplitudes
+    track = json.loads((written / "track" / "summary.json").read_text())["vehicles"][0]
+    assert {"max_abs_body_lateral_acc_ms2", "max_abs_body_vertical_acc_ms2"} <= set(track)

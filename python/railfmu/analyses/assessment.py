@@ -191,8 +191,8 @@ def track_summary(res, settle: float, a: float) -> dict:
         out.append(dict(vehicle=k + 1, Wz_lateral=max(wz[f"lateral_{p}"] for p in ("centre", "truck1", "truck2")),
                         Wz_vertical=max(wz[f"vertical_{p}"] for p in ("centre", "truck1", "truck2")), Wz=wz,
                         max_YQ=yq, max_YQ_2m_mean=yq2,
-                        max_abs_body_lateral_acc=float(np.max(np.abs(acc["lateral_centre"]))),
-                        max_abs_body_vertical_acc=float(np.max(np.abs(acc["vertical_centre"])))))
+                        max_abs_body_lateral_acc_ms2=float(np.max(np.abs(acc["lateral_centre"]))),
+                        max_abs_body_vertical_acc_ms2=float(np.max(np.abs(acc["vertical_centre"])))))
     return dict(vehicles=out, settle_s=settle)
 
 

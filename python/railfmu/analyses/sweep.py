@@ -180,8 +180,8 @@ def _track_run(case: Mapping, settings: Mapping, path: Path) -> tuple[np.ndarray
                    H=H, vehicle_start_values=case["params"], record_every=1, fmu_dir=path.parent)
     v = track_summary(r, settings["duration"] - settings["window"], truck_centre_offset(case["params"]))["vehicles"][0]
     ride = dict(Wz_lateral=v["Wz_lateral"], Wz_vertical=v["Wz_vertical"], max_YQ=v["max_YQ"],
-                max_YQ_2m_mean=v["max_YQ_2m_mean"], max_abs_body_lateral_acc_ms2=v["max_abs_body_lateral_acc"],
-                max_abs_body_vertical_acc_ms2=v["max_abs_body_vertical_acc"])
+                max_YQ_2m_mean=v["max_YQ_2m_mean"], max_abs_body_lateral_acc_ms2=v["max_abs_body_lateral_acc_ms2"],
+                max_abs_body_vertical_acc_ms2=v["max_abs_body_vertical_acc_ms2"])
     return r.vehicles[0][::int(round(dt / H))], ride
 
 

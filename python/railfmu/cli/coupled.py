@@ -194,8 +194,8 @@ def cmd_track(args: argparse.Namespace) -> int:
           f"(ride indices after {args.settle:g} s)" + (f"; {set_text(vsv)}" if vsv else ""))
     for v in sm["vehicles"]:
         print(f"vehicle {v['vehicle']:2d}  Sperling Wz lateral {v['Wz_lateral']:.2f}, vertical {v['Wz_vertical']:.2f}"
-              f"  (max body acceleration lateral {v['max_abs_body_lateral_acc']:.3f}, vertical "
-              f"{v['max_abs_body_vertical_acc']:.3f} m/s²)  max Y/Q {v['max_YQ']:.3f}")
+              f"  (max body acceleration lateral {v['max_abs_body_lateral_acc_ms2']:.3f}, vertical "
+              f"{v['max_abs_body_vertical_acc_ms2']:.3f} m/s²)  max Y/Q {v['max_YQ']:.3f}")
     print_safety(sm["safety"])
     print(f"wrote vehicle*.csv, {fig}, {out / 'summary.json'}")
     return 0
