@@ -390,3 +390,44 @@ def test_a_resonance_curve_keeps_the_speeds_done_when_interrupted(tmp_path):
     assert kept.dtype.names == full.dtype.names
     for name in full.dtype.names:
         assert kept[name][0] == pytest.approx(full[name][0], rel=1e-9)
+
+
+# ------------------------------------------------------- a run that fails partway keeps its steps ----
+
+#: a force iteration cut to 5 iterations converges in free running but not at the first flange
+#: impact on the high-disturbance track at 300 km/h, some 0.8 s into the run
+FAILS_AT_THE_FIRST_IMPACT = ("--speed", "300", "--track", "high", "--set", "maxIterations=5", "--no-progress")
+
+
+@pytest.mark.parametrize("command,files", [("track", ("vehicle01.csv", "rail_vehicle01.csv")),
+                                           ("bridge", ("bridge.csv", "vehicle01.csv", "rail_vehicle01.csv"))])
+def test_a_coupled_run_that_fails_partway_keeps_the_steps_computed_before(tmp_path, command, files):
+    out = tmp_path / command
+    extra = ("--duration", "2", "--settle", "0.5") if command == "track" else ("--vehicles", "1")
+    r = _cli(command, *FAILS_AT_THE_FIRST_IMPACT, *extra, "--out", str(out))
+    assert r.returncode == 2 and "force iteration did not converge" in r.stderr and _one_error_line(r.stderr)
+    assert "kept the" in r.stderr and "computed before the failure" in r.stderr
+    kept = {name: read_csv(out / name) for name in files}
+    t = kept["vehicle01.csv"]["time"]
+    assert 0.1 < t[-1] < 1.5 and np.all(np.diff(t) > 0)          # failed partway, not at the start or end
+    assert all(len(a) == len(t) and a["time"][-1] == t[-1] for a in kept.values())
+    assert not (out / "summary.json").exists()                     # no summary of an unfinished run
+
+
+def test_the_kept_steps_of_a_failed_run_are_those_of_the_same_run_stopped_before_it():
+    """The partial result a SimulationError carries is the run itself, not an approximation: the
+    same system run to just before the failure gives the same records, bit for bit."""
+    from railfmu.core.errors import SimulationError
+    from railfmu.cosim.trains import TrackSpec, cosimulate
+    kw = dict(track=TrackSpec(spectrum="high", seed=1), vehicle_start_values={"maxIterations": 5})
+    with pytest.raises(SimulationError) as info:
+        cosimulate(1, 300.0, 2.0, **kw)
+    part = info.value.partial
+    t_end = float(part.time[-1])
+    assert 0.1 < t_end < 1.5
+    whole = cosimulate(1, 300.0, t_end - 0.1, **kw)
+    n = len(whole.time)
+    for a, b in ((part.vehicles[0], whole.vehicles[0]), (part.tracks[0], whole.tracks[0])):
+        assert a.dtype == b.dtype
+        for name in a.dtype.names:
+            np.testing.assert_array_equal(a[name][:n], b[name])

@@ -8,16 +8,17 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-
+from pathlib import Path
 
 from ..analyses.assessment import DECK_LIMIT_SOURCE, DECK_LIMITS, curve_safety, track_summary, wheel_safety
 from ..analyses.bridge import CURVE_DTYPE, acceleration_cutoff, bridge_summary, deck_frequencies, refined_resonance_curve
+from ..core.errors import SimulationError
 from ..core.fmu import model_parameter
 from ..core.results import CSV_FORMAT, write_csv
 from ..core.units import KMH
 from ..cosim.components import ProfileComponent
 from ..cosim.ssp import write_ssp
-from ..cosim.trains import VEHICLE_SPACING, TrackSpec, cosimulate, truck_centre_offset, vehicle_name
+from ..cosim.trains import VEHICLE_SPACING, CosimResult, TrackSpec, cosimulate, truck_centre_offset, vehicle_name
 from ..plots import plot_bridge, plot_resonance, plot_track, plot_wheels
 from .common import (SPEED_IS_AN_OPTION, UsageError, add_progress, add_seeds, add_speed_range, non_negative,
                      one_seed, output_dir, output_file, parse_set, print_safety, progress_on, set_text, speed_kmh,
@@ -64,6 +65,33 @@ def _warn_rail_damper_with_held_inputs(vsv: dict, H: float) -> None:
         print(f"warning: c_r > 0 with --H {H:g} s > h = {h:g} s: the rail inputs are held over each communication "
               "step, and the rail damper meets their jumps with spurious flange-force spikes; use --H equal to h",
               file=sys.stderr)
+
+
+def _write_records(r: CosimResult, out: Path) -> list[Path]:
+    """The records of a co-simulation as CSV files in `out`: bridge.csv (with a bridge),
+    vehicleNN.csv per vehicle, rail_vehicle01.csv (the first vehicle's track, with one)."""
+    files = []
+    if r.bridge is not None:
+        files.append(write_csv(r.bridge, out / "bridge.csv"))
+    for k, veh in enumerate(r.vehicles):
+        files.append(write_csv(veh, out / f"{vehicle_name(k)}.csv"))
+    if r.tracks:
+        files.append(write_csv(r.tracks[0], out / "rail_vehicle01.csv"))
+    return files
+
+
+def _cosimulate_keeping(out: Path, *args, **kwargs) -> CosimResult:
+    """cosimulate(*args, **kwargs); when it fails partway, the steps finished before are written
+    to `out` (as _write_records) and said so on stderr, then the failure goes on to the caller."""
+    try:
+        return cosimulate(*args, **kwargs)
+    except SimulationError as exc:
+        part = exc.partial
+        if isinstance(part, CosimResult) and len(part.time) > 1:
+            files = _write_records(part, out)
+            print(f"kept the {part.time[-1]:g} s computed before the failure (of {part.info['duration']:g} s) in "
+                  + ", ".join(str(f) for f in files), file=sys.stderr)
+        raise
 
 
 def cmd_bridge(args: argparse.Namespace) -> int:
@@ -129,16 +157,14 @@ def cmd_bridge(args: argparse.Namespace) -> int:
             print_safety(summary["safety"])
             print(f"wrote {csv}, {fig}, {out / 'resonance.json'}")
             return 0
-        r = cosimulate(args.vehicles, speed, args.duration, bridge=bp, track=track_at(speed / KMH), **common,
-                       progress=progress_on(args))
+        r = _cosimulate_keeping(out, args.vehicles, speed, args.duration, bridge=bp, track=track_at(speed / KMH),
+                                **common, progress=progress_on(args))
         sm = bridge_summary(r, f_cut, args.flange_angle, args.flange_mu)
         sm["safety"] = wheel_safety(r.vehicles, vsv, args.flange_angle, args.flange_mu)
         sm.update(deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE)
         sm.update(n0_hz=float(freqs[0]), vehicles=args.vehicles, span_m=args.span,
                   acceleration_low_pass_hz=f_cut, duration_s=r.info["duration"], **settings)
-        write_csv(r.bridge, out / "bridge.csv")
-        for k, veh in enumerate(r.vehicles):
-            write_csv(veh, out / f"{vehicle_name(k)}.csv")
+        _write_records(r, out)
         (out / "summary.json").write_text(json.dumps(sm, indent=2))
         title = (f"{args.vehicles} vehicles at {speed:g} km/h on a {args.span:g} m span (n0 = {freqs[0]:.2f} Hz)"
                  + (f"\n{shown}" if shown else ""))
@@ -173,8 +199,9 @@ def cmd_track(args: argparse.Namespace) -> int:
     _warn_rail_damper_with_held_inputs(vsv, args.H)
     bridge = _bridge_params(args) if args.bridge else None
     with output_dir(args.out) as out:
-        r = cosimulate(args.vehicles, args.speed, args.duration, track=track, bridge=bridge, H=args.H,
-                       method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv, progress=progress_on(args))
+        r = _cosimulate_keeping(out, args.vehicles, args.speed, args.duration, track=track, bridge=bridge, H=args.H,
+                                method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv,
+                                progress=progress_on(args))
         a = truck_centre_offset(vsv)
         sm = track_summary(r, args.settle, a)
         sm["safety"] = wheel_safety(r.vehicles, vsv)
@@ -182,10 +209,7 @@ def cmd_track(args: argparse.Namespace) -> int:
                   track=(args.profile or f"{args.track} disturbance, seed {one_seed(args) or 1}"),
                   set=vsv, set_bridge=bridge or {},
                   sperling_note="weighting B(f) of docs/references.md, marked 'verify' there")
-        for k, veh in enumerate(r.vehicles):
-            write_csv(veh, out / f"{vehicle_name(k)}.csv")
-        if r.tracks:
-            write_csv(r.tracks[0], out / "rail_vehicle01.csv")
+        _write_records(r, out)
         (out / "summary.json").write_text(json.dumps(sm, indent=2))
         fig = plot_track(r, out / "body_accelerations.png", a,
                          f"{args.speed:g} km/h, {sm['track']}" + (f"; {set_text(vsv)}" if vsv else ""),

@@ -20,7 +20,10 @@ class SimulationError(RuntimeError):
     beyond it: ``status`` ('discarded': the FMU kept its last good state, from which a master
     may retry, e.g. with a shorter step; 'failed': it cannot go on), ``time`` (s: for a discard
     the FMU's last successful time, else the communication point of the failing call) and
-    ``log`` (the instance's log lines, the last of which end the message)."""
+    ``log`` (the instance's log lines, the last of which end the message). ``partial``: what a
+    run had computed before the failure, in the form the raising run returns (the master's
+    per-instance arrays, cosimulate's CosimResult), so that a caller can keep it; None when
+    nothing was."""
 
     def __init__(self, message: str, status: str = "failed", time: float | None = None,
                  log: Sequence[str] = ()):
@@ -28,6 +31,7 @@ class SimulationError(RuntimeError):
         self.status = status
         self.time = time
         self.log = list(log)
+        self.partial: object | None = None
 
     @classmethod
     def with_log(cls, what: str, status: str, time: float | None, log: Sequence[str]) -> "SimulationError":

@@ -24,7 +24,7 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
-from ..core.errors import ParameterError
+from ..core.errors import ParameterError, SimulationError
 from ..core.validation import close_matches, one_of, positive, positive_int
 from .compiled import CompiledLoop, check_loop, fmi2_instance, load_library, unavailable_reason
 from .schemes import STRONG_INTERFACE, StrongCoupling
@@ -212,15 +212,16 @@ class Master:
         Returns, per instance, a structured array with 'time' (s) and its recorded outputs,
         sampled every `record_every` steps (t0 included). step_finished(t), if given, is called
         after each step with its end time t (s). Raises SimulationError, naming the instance and
-        with its own log lines, when a component fails. ``loop_used`` says afterwards which loop
-        ran the steps ("compiled" or "python")."""
+        with its own log lines, when a component fails; its ``partial`` then holds the arrays of
+        the steps finished before (as returned here), so that a caller can keep them.
+        ``loop_used`` says afterwards which loop ran the steps ("compiled" or "python")."""
         positive("duration", duration, "s")
         positive_int("record_every", record_every)
         n_steps = max(1, int(round(duration / self.H)))
         comps = self.components
         Y = np.zeros(self._ny)
         rows = np.empty((n_steps // record_every + 1, self._ny))
-        times = np.empty(rows.shape[0])
+        times = np.full(rows.shape[0], np.nan)      # filled in order: the first nan ends the rows recorded
         inputs = [(c, self._in_idx[name], self._slices[name]) for name, c in comps.items()]
         try:
             for name, c in comps.items():
@@ -243,10 +244,19 @@ class Master:
                                      times=times, step_finished=step_finished)
             else:
                 r = self._run_compiled(compiled, t0, n_steps, step_finished)
+        except SimulationError as exc:
+            done = np.isnan(times)
+            r = int(np.argmax(done)) if done.any() else len(times)
+            exc.partial = self._arrays(times[:r], rows[:r]) if r > 0 else None
+            raise
         finally:
             for c in comps.values():
                 c.close()
-        times, rows = times[:r], rows[:r]
+        return self._arrays(times[:r], rows[:r])
+
+    def _arrays(self, times: np.ndarray, rows: np.ndarray) -> dict[str, np.ndarray]:
+        """Per instance, a structured array of 'time' and its recorded outputs from the rows."""
+        comps = self.components
         out = {}
         for name in comps:
             names = self._recorded[name]

@@ -21,6 +21,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from ..core.errors import SimulationError
 from ..core.fmu import N_WHEELSETS, WHEELSETS, fmu_path, start_values
 from ..core.units import KMH
 from ..core.validation import finite, non_negative, positive, positive_int, speed_kmh_value
@@ -271,7 +272,8 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
 
     Example (the bench's scaling figure): ``cosimulate(8, 250.0, 2.0, bridge=True)``.
     Raises CouplingError/ValueError for a system that cannot be right, warns (CouplingWarning)
-    for one that is probably not meant, SimulationError when an FMU fails."""
+    for one that is probably not meant, SimulationError when an FMU fails (its ``partial``: the
+    CosimResult of the steps finished before, for the caller to keep)."""
     speed = speed_kmh_value("speed_kmh", speed_kmh) / KMH
     components, connections, info = build_system(n_vehicles, speed, bridge=bridge, track=track, lead_in=lead_in,
                                                  spacing=spacing, vehicle_start_values=vehicle_start_values,
@@ -312,15 +314,24 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
         if int(round(t / H)) % 100 == 0:
             bar.n = min(t, duration)
             bar.refresh()
+    info.update(H=H, method=method, duration=duration, record_every=record_every)
+
+    def result(res: Mapping[str, np.ndarray]) -> CosimResult:
+        if master.strong is not None:
+            info["strong"] = master.strong.stats.__dict__.copy()
+        if has_bridge:
+            info["passage"] = bridge_passage(info, duration)
+        return CosimResult(vehicles=[res[vehicle_name(k)] for k in range(n_vehicles)],
+                           bridge=res.get("bridge"), tracks=[res[track_name(k)] for k in range(n_tracks)], info=info)
     try:
         res = master.run(duration, record_every=record_every, step_finished=show if bar is not None else None)
+    except SimulationError as exc:
+        # the steps finished before the failure, as a result of their own (info["duration"]
+        # still the one asked for; their last time says how far the run got)
+        if isinstance(exc.partial, Mapping):
+            exc.partial = result(exc.partial)
+        raise
     finally:
         if bar is not None:
             bar.close()
-    info.update(H=H, method=method, duration=duration, record_every=record_every)
-    if master.strong is not None:
-        info["strong"] = master.strong.stats.__dict__.copy()
-    if has_bridge:
-        info["passage"] = bridge_passage(info, duration)
-    return CosimResult(vehicles=[res[vehicle_name(k)] for k in range(n_vehicles)],
-                       bridge=res.get("bridge"), tracks=[res[track_name(k)] for k in range(n_tracks)], info=info)
+    return result(res)
