@@ -431,3 +431,21 @@ def test_the_kept_steps_of_a_failed_run_are_those_of_the_same_run_stopped_before
         assert a.dtype == b.dtype
         for name in a.dtype.names:
             np.testing.assert_array_equal(a[name][:n], b[name])
+
+
+def test_a_y_q_the_step_cannot_resolve_is_said_so_not_printed_as_nan(tmp_path):
+    """At H = 0.1 s, 2 m of track at 250 km/h hold 0.3 samples: Y/Q and its 2 m mean are not
+    reported (a warning says why); the lines say 'not resolved at this H', summary.json holds null
+    (strict JSON) for both, in the crossing's figures and in its safety block alike."""
+    out = tmp_path / "b"
+    r = _cli("bridge", "--vehicles", "1", "--H", "0.1", "--no-progress", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    assert "nan" not in r.stdout.lower()
+    assert r.stdout.count("not resolved at this H") == 2, r.stdout
+    assert "Y/Q not reported" in r.stderr
+
+    def refuse(name):
+        raise ValueError(f"{name} in summary.json")
+    sm = json.loads((out / "summary.json").read_text(), parse_constant=refuse)
+    assert sm["max_YQ"] is None and sm["max_YQ_2m_mean"] is None and sm["safety"]["max_YQ"] is None
+    assert sm["max_deflection_m"] > 0                  # what the step does resolve is still there

@@ -285,11 +285,20 @@ def wheel_safety(records: Sequence[np.ndarray], overrides: Mapping[str, float] |
                 warnings=warn)
 
 
+#: what a Y/Q that the record cannot resolve (nan: check_yq_sampling refused it) prints as
+YQ_NOT_RESOLVED = "not resolved at this H"
+
+
+def yq_text(x: float, fmt: str = ".3f") -> str:
+    """A Y/Q figure as the commands print it; YQ_NOT_RESOLVED for nan (a record too coarse for it)."""
+    return format(x, fmt) if math.isfinite(x) else YQ_NOT_RESOLVED
+
+
 def safety_line(s: Mapping) -> str:
     """One line with Y/Q, Nadal's limit and the wheel-unloading ratio together (a wheel_safety
     result), as every command prints it."""
     rail = "rigid rail" if s["rail"]["k_r"] == 0 else f"rail k_r = {s['rail']['k_r']:.3g} N/m, c_r = {s['rail']['c_r']:.3g} N s/m"
-    return (f"max Y/Q {s['max_YQ']:.3f} (Nadal limit {s['nadal_limit']:.2f}), wheel unloading dQ/Q0 "
+    return (f"max Y/Q {yq_text(s['max_YQ'])} (Nadal limit {s['nadal_limit']:.2f}), wheel unloading dQ/Q0 "
             f"{s['max_unloading_ratio']:.2f} (limit {s['unloading_limit']:g}; Q min {s['min_wheel_load_N'] / 1e3:.1f} kN, "
             f"Q0 {s['static_wheel_load_N'] / 1e3:.1f} kN), max flange force {s['max_flange_force_N'] / 1e3:.1f} kN "
             f"({rail})")

@@ -4,6 +4,7 @@ error."""
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import os
 import re
@@ -82,6 +83,25 @@ def parse_set(items: list[str] | None, flag: str = "--set", reserved: dict[str, 
             raise UsageError(f"{flag} {item!r}: {v!r} is not a finite number")
         out[k] = x
     return out
+
+
+def _plain(x):
+    """`x` with every non-finite float as None and numpy scalars as Python numbers (for JSON)."""
+    if isinstance(x, dict):
+        return {k: _plain(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_plain(v) for v in x]
+    if hasattr(x, "item") and not isinstance(x, (str, bytes)):
+        x = x.item()
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    return x
+
+
+def json_text(data) -> str:
+    """Strict JSON of `data` (a summary): a figure that could not be computed (nan, inf) is null,
+    never NaN or Infinity, which strict JSON readers refuse."""
+    return json.dumps(_plain(data), indent=2, allow_nan=False)
 
 
 def set_text(values: dict) -> str:
@@ -330,6 +350,6 @@ def remove_if_empty(folders: Sequence[Path]) -> None:
 
 
 __all__ = ["EXIT_CODES", "Terminated", "raise_terminated", "UsageError", "Parser", "HelpFormatter", "parse_set",
-           "set_text", "SPEED_IS_AN_OPTION", "positive", "non_negative", "speed_kmh", "add_speed_range",
+           "json_text", "set_text", "SPEED_IS_AN_OPTION", "positive", "non_negative", "speed_kmh", "add_speed_range",
            "speed_range", "parse_seeds", "add_seeds", "one_seed", "add_progress", "progress_on", "output_dir",
            "output_file", "remove_if_empty"]

@@ -6,11 +6,12 @@ figures, whose axes say their units."""
 from __future__ import annotations
 
 import argparse
-import json
+import math
 import sys
 from pathlib import Path
 
-from ..analyses.assessment import DECK_LIMIT_SOURCE, DECK_LIMITS, curve_safety, track_summary, wheel_safety
+from ..analyses.assessment import (DECK_LIMIT_SOURCE, DECK_LIMITS, curve_safety, track_summary, wheel_safety,
+                                   yq_text)
 from ..analyses.bridge import CURVE_DTYPE, acceleration_cutoff, bridge_summary, deck_frequencies, refined_resonance_curve
 from ..core.errors import SimulationError
 from ..core.fmu import model_parameter
@@ -20,7 +21,7 @@ from ..cosim.components import ProfileComponent
 from ..cosim.ssp import write_ssp
 from ..cosim.trains import VEHICLE_SPACING, CosimResult, TrackSpec, cosimulate, truck_centre_offset, vehicle_name
 from ..plots import plot_bridge, plot_resonance, plot_track, plot_wheels
-from .common import (SPEED_IS_AN_OPTION, UsageError, add_progress, add_seeds, add_speed_range, non_negative,
+from .common import (SPEED_IS_AN_OPTION, UsageError, add_progress, add_seeds, add_speed_range, json_text, non_negative,
                      one_seed, output_dir, output_file, parse_set, print_safety, progress_on, set_text, speed_kmh,
                      speed_range)
 
@@ -145,7 +146,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
                            resonance_speeds_kmh={str(i): v for i, v in curve.resonance_speeds_kmh},
                            deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE,
                            safety=curve_safety(arr, vsv, args.flange_angle, args.flange_mu), **settings)
-            (out / "resonance.json").write_text(json.dumps(summary, indent=2))
+            (out / "resonance.json").write_text(json_text(summary))
             print(f"n0 = {freqs[0]:.3f} Hz; resonance speeds n0*s/i (s = {VEHICLE_SPACING:g} m): "
                   + ", ".join(f"{v:.0f} km/h (i={i})" for i, v in curve.resonance_speeds_kmh))
             for p in curve.peaks:
@@ -161,11 +162,13 @@ def cmd_bridge(args: argparse.Namespace) -> int:
                                 **common, progress=progress_on(args))
         sm = bridge_summary(r, f_cut, args.flange_angle, args.flange_mu)
         sm["safety"] = wheel_safety(r.vehicles, vsv, args.flange_angle, args.flange_mu)
+        if not math.isfinite(sm["max_YQ"]):        # the record cannot resolve Y/Q: none reported anywhere
+            sm["safety"]["max_YQ"] = math.nan
         sm.update(deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE)
         sm.update(n0_hz=float(freqs[0]), vehicles=args.vehicles, span_m=args.span,
                   acceleration_low_pass_hz=f_cut, duration_s=r.info["duration"], **settings)
         _write_records(r, out)
-        (out / "summary.json").write_text(json.dumps(sm, indent=2))
+        (out / "summary.json").write_text(json_text(sm))
         title = (f"{args.vehicles} vehicles at {speed:g} km/h on a {args.span:g} m span (n0 = {freqs[0]:.2f} Hz)"
                  + (f"\n{shown}" if shown else ""))
         f1 = plot_bridge(r, out / "bridge_response.png", f_cut, title)
@@ -177,7 +180,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
           f"{sm['max_deck_acceleration_ms2']:.3f} m/s² ({args.deck} deck limit {limit:g} m/s², unconfirmed: "
           f"{'exceeded' if sm['max_deck_acceleration_ms2'] > limit else 'met'})")
     print(f"wheels   Q from {sm['min_wheel_load_N'] / 1e3:.1f} to {sm['max_wheel_load_N'] / 1e3:.1f} kN; max 2 m mean "
-          f"of Y/Q {sm['max_YQ_2m_mean']:.3f} (0.8)")
+          f"of Y/Q {yq_text(sm['max_YQ_2m_mean'])} (0.8)")
     print_safety(sm["safety"])
     print(f"wrote {out / 'bridge.csv'}, vehicle*.csv, {f1}, {f2}, {out / 'summary.json'}")
     return 0
@@ -210,7 +213,7 @@ def cmd_track(args: argparse.Namespace) -> int:
                   set=vsv, set_bridge=bridge or {},
                   sperling_note="weighting B(f) of docs/references.md, marked 'verify' there")
         _write_records(r, out)
-        (out / "summary.json").write_text(json.dumps(sm, indent=2))
+        (out / "summary.json").write_text(json_text(sm))
         fig = plot_track(r, out / "body_accelerations.png", a,
                          f"{args.speed:g} km/h, {sm['track']}" + (f"; {set_text(vsv)}" if vsv else ""),
                          settle=args.settle)

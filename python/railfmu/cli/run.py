@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import argparse
-import json
 
 from ..analyses.assessment import wheel_safety
 from ..analyses.single_run import run_to_csv
 from ..core.fmu import model_parameter
 from ..plots import time_histories
-from .common import (SPEED_IS_AN_OPTION, add_progress, output_dir, parse_set, positive, print_safety, progress_on,
+from .common import (SPEED_IS_AN_OPTION, add_progress, json_text, output_dir, parse_set, positive, print_safety, progress_on,
                      set_text, speed_kmh)
 
 
@@ -22,7 +21,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         safety = wheel_safety([r.safety_record], sv)
         summary = dict(speed_kmh=args.speed, duration_s=args.duration, output_interval_s=args.output_interval,
                        set=sv, fmi_version=f"{args.fmi}.0", **s, safety=safety)
-        (out / "summary.json").write_text(json.dumps(summary, indent=2))
+        (out / "summary.json").write_text(json_text(summary))
         title = f"{args.speed:g} km/h" + (f"; {set_text(sv)}" if sv else "")
         fig = time_histories(r.history, out / "time_histories.png", title=title,
                              clearance=model_parameter("d", sv))
