@@ -449,3 +449,36 @@ def test_a_y_q_the_step_cannot_resolve_is_said_so_not_printed_as_nan(tmp_path):
     sm = json.loads((out / "summary.json").read_text(), parse_constant=refuse)
     assert sm["max_YQ"] is None and sm["max_YQ_2m_mean"] is None and sm["safety"]["max_YQ"] is None
     assert sm["max_deflection_m"] > 0                  # what the step does resolve is still there
+
+
+# -------------------------------------------------------------------------- the master's loop ----
+
+def test_the_loop_is_chosen_on_bridge_and_track_and_gives_the_same_files(tmp_path, profiles):
+    """--loop python and --loop compiled run the same FMI calls: the same bridge.csv, bit for bit,
+    and summary.json says which loop ran; a loop that cannot run the system is one error line."""
+    files = {}
+    for loop in ("python", "compiled"):
+        out = tmp_path / loop
+        r = _cli("bridge", "--vehicles", "1", "--duration", "0.5", "--loop", loop, "--no-progress", "--out", str(out))
+        assert r.returncode == 0, r.stderr
+        assert f"{loop} loop" in r.stdout
+        assert json.loads((out / "summary.json").read_text())["loop"] == loop
+        files[loop] = (out / "bridge.csv").read_bytes()
+    assert files["python"] == files["compiled"]
+    r = _cli("track", "--duration", "1", "--settle", "0.5", "--loop", "python", "--no-progress",
+             "--out", str(tmp_path / "t"))
+    assert r.returncode == 0 and json.loads((tmp_path / "t" / "summary.json").read_text())["loop"] == "python"
+    # a measured profile is a Python component: the compiled loop cannot step it
+    r = _cli("track", "--duration", "1", "--settle", "0.5", "--profile", str(profiles["good"]), "--loop", "compiled",
+             "--no-progress", "--out", str(tmp_path / "p"))
+    assert r.returncode == 2 and "loop" in _one_error_line(r.stderr)
+    assert not (tmp_path / "p").exists()
+
+
+def test_cosimulate_takes_the_loop_and_says_which_ran():
+    from railfmu.cosim.trains import cosimulate
+    r = {loop: cosimulate(1, 250.0, 0.2, bridge=True, loop=loop) for loop in ("python", "compiled", "auto")}
+    assert [r[k].info["loop"] for k in ("python", "compiled", "auto")] == ["python", "compiled", "compiled"]
+    np.testing.assert_array_equal(r["python"].bridge["midspan.az"], r["compiled"].bridge["midspan.az"])
+    with pytest.raises(ValueError, match="loop"):
+        cosimulate(1, 250.0, 0.2, bridge=True, loop="fast")

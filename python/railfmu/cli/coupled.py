@@ -18,6 +18,8 @@ from ..core.fmu import model_parameter
 from ..core.results import CSV_FORMAT, write_csv
 from ..core.units import KMH
 from ..cosim.components import ProfileComponent
+from ..cosim.compiled import check_loop
+from ..cosim.master import Master
 from ..cosim.ssp import write_ssp
 from ..cosim.trains import VEHICLE_SPACING, CosimResult, TrackSpec, cosimulate, truck_centre_offset, vehicle_name
 from ..plots import plot_bridge, plot_resonance, plot_track, plot_wheels
@@ -102,6 +104,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
     if speeds is None and args.refine != 1.0:
         raise UsageError("--refine without a speed range: there is no resonance curve to refine")
     speed = 250.0 if args.speed is None else args.speed
+    check_loop(args.loop, args.method)        # refused before any crossing runs
     bp = _bridge_params(args)
     freqs = deck_frequencies(bp)
     f_cut = acceleration_cutoff(freqs)
@@ -109,7 +112,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
     track_at = (lambda v: _track_arg(args, v))
     track_at(speed / KMH)                    # refuse a bad --track / --profile / --seed before computing
     _warn_rail_damper_with_held_inputs(vsv, args.H)
-    common = dict(H=args.H, method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv)
+    common = dict(H=args.H, method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv, loop=args.loop)
     settings = dict(set=vsv, set_bridge=bp, H_s=args.H, method=args.method, lead_in_m=args.lead_in,
                     track=args.profile or (f"{args.track} disturbance, seed {one_seed(args) or 1}"
                                            if args.track in ("low", "high") else "none"))
@@ -166,7 +169,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
             sm["safety"]["max_YQ"] = math.nan
         sm.update(deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE)
         sm.update(n0_hz=float(freqs[0]), vehicles=args.vehicles, span_m=args.span,
-                  acceleration_low_pass_hz=f_cut, duration_s=r.info["duration"], **settings)
+                  acceleration_low_pass_hz=f_cut, duration_s=r.info["duration"], loop=r.info["loop"], **settings)
         _write_records(r, out)
         (out / "summary.json").write_text(json_text(sm))
         title = (f"{args.vehicles} vehicles at {speed:g} km/h on a {args.span:g} m span (n0 = {freqs[0]:.2f} Hz)"
@@ -174,7 +177,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
         f1 = plot_bridge(r, out / "bridge_response.png", f_cut, title)
         f2 = plot_wheels(r, out / "wheel_loads.png", sm["nadal_limit"], title)
     print(f"bridge   L = {args.span:g} m, n0 = {freqs[0]:.3f} Hz; {args.vehicles} vehicles at {speed:g} km/h, "
-          f"{r.info['duration']:.2f} s simulated, H = {args.H * 1e3:g} ms ({args.method})"
+          f"{r.info['duration']:.2f} s simulated, H = {args.H * 1e3:g} ms ({args.method}, {r.info['loop']} loop)"
           + (f"; {shown}" if shown else ""))
     print(f"midspan  max deflection {sm['max_deflection_m'] * 1e3:.3f} mm, max |acceleration| "
           f"{sm['max_deck_acceleration_ms2']:.3f} m/s² ({args.deck} deck limit {limit:g} m/s², unconfirmed: "
@@ -199,16 +202,17 @@ def cmd_track(args: argparse.Namespace) -> int:
     if track is None:
         raise UsageError("--track none without --profile: nothing to run on")
     vsv = _vehicle_params(args)
+    check_loop(args.loop, args.method)
     _warn_rail_damper_with_held_inputs(vsv, args.H)
     bridge = _bridge_params(args) if args.bridge else None
     with output_dir(args.out) as out:
         r = _cosimulate_keeping(out, args.vehicles, args.speed, args.duration, track=track, bridge=bridge, H=args.H,
                                 method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv,
-                                progress=progress_on(args))
+                                progress=progress_on(args), loop=args.loop)
         a = truck_centre_offset(vsv)
         sm = track_summary(r, args.settle, a)
         sm["safety"] = wheel_safety(r.vehicles, vsv)
-        sm.update(speed_kmh=args.speed, duration_s=args.duration, H_s=args.H, method=args.method,
+        sm.update(speed_kmh=args.speed, duration_s=args.duration, H_s=args.H, method=args.method, loop=r.info["loop"],
                   track=(args.profile or f"{args.track} disturbance, seed {one_seed(args) or 1}"),
                   set=vsv, set_bridge=bridge or {},
                   sperling_note="weighting B(f) of docs/references.md, marked 'verify' there")
@@ -222,7 +226,7 @@ def cmd_track(args: argparse.Namespace) -> int:
     for v in sm["vehicles"]:
         print(f"vehicle {v['vehicle']:2d}  Sperling Wz lateral {v['Wz_lateral']:.2f}, vertical {v['Wz_vertical']:.2f}"
               f"  (max body acceleration lateral {v['max_abs_body_lateral_acc_ms2']:.3f}, vertical "
-              f"{v['max_abs_body_vertical_acc_ms2']:.3f} m/s²)  max Y/Q {v['max_YQ']:.3f}")
+              f"{v['max_abs_body_vertical_acc_ms2']:.3f} m/s²)  max Y/Q {yq_text(v['max_YQ'])}")
     print_safety(sm["safety"])
     print(f"wrote vehicle*.csv, {fig}, {out / 'summary.json'}")
     return 0
@@ -278,6 +282,9 @@ def _common(p: argparse.ArgumentParser, vehicles: int, runs: bool = True) -> Non
     if runs:
         p.add_argument("--method", choices=("gauss-seidel", "jacobi", "strong"), default="gauss-seidel",
                        help="coupling scheme: strong iterates each step (second order; README, Coupling schemes)")
+        p.add_argument("--loop", choices=Master.LOOPS, default="auto",
+                       help="the master's loop: compiled (FMI 2.0 FMUs, gauss-seidel or jacobi), python (the "
+                            "reference path), or auto (compiled where it can run the system); results are the same")
     else:
         p.add_argument("--method", default=None, help=argparse.SUPPRESS)
     p.add_argument("--set", action="append", metavar="NAME=VALUE",

@@ -261,14 +261,16 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
                vehicle_start_values: Mapping[str, float] | None = None, record_every: int = 1,
                vehicle_record: Sequence[str] | None = None, bridge_record: Sequence[str] | None = None,
                track_record: Sequence[str] | None = None, fmu_dir: Path | str | None = None,
-               progress: bool = False, strong: StrongCoupling | None = None) -> CosimResult:
+               progress: bool = False, strong: StrongCoupling | None = None, loop: str = "auto") -> CosimResult:
     """Run a train of `n_vehicles` RailVehicle FMUs at `speed_kmh` (km/h) on a bridge and/or an
     irregular track (see build_system) with communication step H (s), Gauss-Seidel, Jacobi or
     strong coupling (method "strong", options `strong`; its cost in info["strong"]).
 
     duration: simulated time, s (default with a bridge: until the last wheelset has left it, plus
     1 s; required otherwise). record_every: keep every n-th step. *_record: outputs to keep
-    (defaults VEHICLE_RECORD, BRIDGE_RECORD plus each used load's z, TRACK_RECORD).
+    (defaults VEHICLE_RECORD, BRIDGE_RECORD plus each used load's z, TRACK_RECORD). loop: the
+    master's loop, "auto" (the compiled one where it can run the system), "compiled" or
+    "python" (Master; the results are bit-identical); the one used is info["loop"].
 
     Example (the bench's scaling figure): ``cosimulate(8, 250.0, 2.0, bridge=True)``.
     Raises CouplingError/ValueError for a system that cannot be right, warns (CouplingWarning)
@@ -304,7 +306,7 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
         strong = strong or StrongCoupling()
         if not len(strong.breaks):
             strong = dataclasses.replace(strong, breaks=tuple(span_events(info)))
-    master = Master(components, connections, H=H, method=method, record=record, strong=strong)
+    master = Master(components, connections, H=H, method=method, record=record, strong=strong, loop=loop)
     bar = None
     if progress:
         from tqdm import tqdm        # optional display, imported only when a bar is shown
@@ -317,6 +319,7 @@ def cosimulate(n_vehicles: int = 1, speed_kmh: float = 250.0, duration: float | 
     info.update(H=H, method=method, duration=duration, record_every=record_every)
 
     def result(res: Mapping[str, np.ndarray]) -> CosimResult:
+        info["loop"] = master.loop_used
         if master.strong is not None:
             info["strong"] = master.strong.stats.__dict__.copy()
         if has_bridge:
