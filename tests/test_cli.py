@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -482,3 +483,71 @@ def test_cosimulate_takes_the_loop_and_says_which_ran():
     np.testing.assert_array_equal(r["python"].bridge["midspan.az"], r["compiled"].bridge["midspan.az"])
     with pytest.raises(ValueError, match="loop"):
         cosimulate(1, 250.0, 0.2, bridge=True, loop="fast")
+
+
+# ------------------------------------------- the adaptive step (--set tolerance, h) in every command ----
+
+#: the adaptive step at 2 ms (README, "The adaptive step on a work-precision diagram")
+ADAPTIVE = ("--set", "tolerance=1e-9", "--set", "h=2e-3")
+
+
+def _rows(path: Path) -> list[dict]:
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_sweep_passes_the_adaptive_step_to_the_fmu(tmp_path):
+    """The two values are swept parameters (columns of their own) and reach the FMU: the row
+    differs from the paper's fixed step, where it would be bit-identical were they dropped."""
+    rows = {}
+    for name, extra in (("adaptive", ADAPTIVE), ("fixed", ())):
+        r = _cli("sweep", "--speeds", "250:250:10", "--duration", "20", "--workers", "1", "--no-progress", *extra,
+                 "--out", str(tmp_path / name))
+        assert r.returncode == 0, r.stderr
+        rows[name] = _rows(tmp_path / name / "sweep.csv")[0]
+    assert float(rows["adaptive"]["tolerance"]) == 1e-9 and float(rows["adaptive"]["h"]) == 2e-3
+    assert rows["adaptive"]["max_abs_q1_mm"] != rows["fixed"]["max_abs_q1_mm"]
+    assert rows["adaptive"]["motion"] == rows["fixed"]["motion"]
+
+
+def test_stability_continuations_pass_the_adaptive_step_to_the_fmu(tmp_path):
+    """stability --nonlinear with the adaptive step: the continuations run with it (their rows
+    differ from the fixed step's), the flange column prints spelled out, and linear.json records
+    the values; the linear analysis, which has no time step, is the same."""
+    out = {}
+    for name, extra in (("adaptive", ADAPTIVE), ("fixed", ())):
+        out[name] = tmp_path / name
+        r = _cli("stability", "--nonlinear", "--top", "250", "--bottom", "240", "--up-from", "240", "--step", "10",
+                 "--fine-step", "0", "--dwell", "10", "--up-dwell", "10", *extra, "--out", str(out[name]))
+        assert r.returncode == 0, r.stderr
+        table = [ln.split(None, 4) for ln in r.stdout.splitlines() if re.match(r"\s+\d+(\.\d+)?\s+(yes|no)\s", ln)]
+        assert table and all(re.fullmatch(r"-|[1-4](, [1-4])*", t[4].strip()) for t in table), r.stdout
+    lin = {k: json.loads((p / "linear.json").read_text()) for k, p in out.items()}
+    assert lin["adaptive"]["set"] == {"tolerance": 1e-9, "h": 2e-3}
+    assert lin["adaptive"]["critical_speed_kmh"] == lin["fixed"]["critical_speed_kmh"]
+    down = {k: _rows(p / "continuation_down.csv") for k, p in out.items()}
+    assert [r["speed_kmh"] for r in down["adaptive"]] == [r["speed_kmh"] for r in down["fixed"]]
+    assert [r["max_abs_q1_mm"] for r in down["adaptive"]] != [r["max_abs_q1_mm"] for r in down["fixed"]]
+
+
+def test_report_passes_the_adaptive_step_to_its_sweep_and_names_it(tmp_path):
+    out = tmp_path / "rep"
+    r = _cli("report", "--duration", "20", "--speeds", "250:250:10", "--dwell", "10", "--up-dwell", "10",
+             "--bottom", "240", "--workers", "1", "--no-progress", *ADAPTIVE, "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    assert "`tolerance = 1e-09`, `h = 0.002`" in (out / "report.md").read_text()
+    row = _rows(out / "sweep" / "sweep.csv")[0]
+    assert float(row["tolerance"]) == 1e-9 and float(row["h"]) == 2e-3
+    # the same case through the library, with and without the adaptive step
+    from railfmu.analyses.sweep import sweep
+    kw = dict(duration=20.0, workers=1, progress=False)
+    adaptive = sweep([250.0], tmp_path / "a", sets={"tolerance": 1e-9, "h": 2e-3}, **kw)[0]
+    fixed = sweep([250.0], tmp_path / "f", **kw)[0]
+    assert float(row["max_abs_q1_mm"]) == adaptive["max_abs_q1_mm"] != fixed["max_abs_q1_mm"]
+
+
+def test_a_dwell_shorter_than_the_continuation_window_names_the_option(tmp_path, capsys):
+    for argv in (["stability", "--nonlinear", "--dwell", "5"], ["report", "--up-dwell", "5", "--out", str(tmp_path / "r")]):
+        line = _refused(capsys, argv)
+        assert ("--dwell" in line or "--up-dwell" in line) and "window" not in line
+    assert not (tmp_path / "r").exists()

@@ -46,6 +46,19 @@ def parse_grid(items: Sequence[str] | None) -> dict[str, list[float]]:
     return out
 
 
+#: the last part of each continuation speed that is summarised, s (nonlinear_analysis's window)
+CONTINUATION_WINDOW_S = 10.0
+
+
+def _refuse_short_dwell(args: argparse.Namespace) -> None:
+    """A dwell shorter than the window each continuation speed is summarised over is a usage
+    error naming the option (the library's refusal would name its own argument, window)."""
+    for flag, x in (("--dwell", args.dwell), ("--up-dwell", args.up_dwell)):
+        if x < CONTINUATION_WINDOW_S:
+            raise UsageError(f"{flag} {x:g} s: shorter than the last {CONTINUATION_WINDOW_S:g} s of each speed that "
+                             "the continuation summarises")
+
+
 def _refuse_workers_with_scheduler(args: argparse.Namespace) -> None:
     if args.workers is not None and args.scheduler:
         raise UsageError("--workers with --scheduler: the cluster's workers run the cases, give one of them")
@@ -93,6 +106,8 @@ def cmd_stability(args: argparse.Namespace) -> int:
     sv = parse_set(args.set)
     if args.out is not None and not args.nonlinear:
         raise UsageError("stability --out without --nonlinear: only the continuations write files")
+    if args.nonlinear:
+        _refuse_short_dwell(args)
     if args.out is None:
         return _stability(args, sv, None)
     with output_dir(args.out) as out:       # checked writable before the continuations compute
@@ -113,7 +128,8 @@ def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
             set=sv), indent=2))
     na = nonlinear_analysis(top_kmh=args.top, bottom_kmh=args.bottom, up_from_kmh=args.up_from, step_kmh=args.step,
                             fine_step_kmh=args.fine_step or None, dwell=args.dwell, up_dwell=args.up_dwell,
-                            start_values=sv, kick=Kick(amplitude_m=args.kick), parallel=True)
+                            window=CONTINUATION_WINDOW_S, start_values=sv, kick=Kick(amplitude_m=args.kick),
+                            parallel=True)
     if out is not None:                     # written first: what follows only prints
         write_table(out / "continuation_down.csv", na.down)
         write_table(out / "continuation_up.csv", na.up)
@@ -135,6 +151,7 @@ def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
 def cmd_report(args: argparse.Namespace) -> int:
     speeds = speed_range(args)
     _refuse_workers_with_scheduler(args)
+    _refuse_short_dwell(args)
     with output_dir(args.out) as out:
         try:
             path = make_report(out, duration=args.duration, speeds_kmh=speeds, dwell=args.dwell,
