@@ -365,6 +365,22 @@ def test_curve_safety_names_the_speeds_of_each_warning():
     assert "at 250 km/h:" in flange[0] and "300 km/h" not in flange[0] and "at 250 km/h" in nadal[0]
 
 
+def test_curve_safety_of_crossings_whose_step_cannot_resolve_y_q():
+    """A resonance curve at a coarse H has nan Y/Q at some or all speeds: the maximum is over the
+    resolved ones (a warning names the others), or nan when none is; the other figures stand."""
+    dtype = [(n, float) for n in ("speed_kmh", "peak_acceleration", "peak_deflection", "max_YQ",
+                                  "max_unloading_ratio", "min_wheel_load", "max_flange_force")]
+    some = np.array([(200.0, 0.5, 1e-3, math.nan, 0.05, 64e3, 0.0), (250.0, 0.6, 1e-3, 0.2, 0.07, 63e3, 0.0)], dtype)
+    s = curve_safety(some)
+    assert s["max_YQ"] == 0.2 and s["max_YQ_speed_kmh"] == 250.0
+    assert [w for w in s["warnings"] if "not resolved" in w] == ["Y/Q not resolved at 200 km/h: its maximum is over "
+                                                                  "the other speeds"]
+    none = some.copy()
+    none["max_YQ"] = math.nan
+    s = curve_safety(none)
+    assert math.isnan(s["max_YQ"]) and math.isnan(s["max_YQ_speed_kmh"]) and s["min_wheel_load_N"] == 63e3
+
+
 def test_bad_rail_parameters_are_refused_naming_them(fmu):
     """A negative or non-finite k_r, c_r or tau_max is refused with fmi2Error naming it; k_r and
     c_r are fixed (refused after initialization), tau_max tunable."""

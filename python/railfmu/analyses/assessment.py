@@ -314,8 +314,9 @@ def curve_safety(curve: np.ndarray, overrides: Mapping[str, float] | None = None
     Q0, bound, nadal = static_wheel_load(p), flange_force_bound(p), nadal_limit(flange_angle, flange_mu)
     v = curve["speed_kmh"]
     at = lambda mask: ", ".join(f"{x:g}" for x in v[mask]) + " km/h"
-    k_yq, k_q, k_ph = (int(np.nanargmax(curve["max_YQ"])), int(np.argmin(curve["min_wheel_load"])),
-                       int(np.argmax(curve["max_flange_force"])))
+    resolved = np.isfinite(curve["max_YQ"])      # nan: a crossing whose step cannot resolve Y/Q
+    k_yq = int(np.nanargmax(curve["max_YQ"])) if resolved.any() else None
+    k_q, k_ph = int(np.argmin(curve["min_wheel_load"])), int(np.argmax(curve["max_flange_force"]))
     warn = []
     if np.any(curve["min_wheel_load"] < 0):
         warn.append(f"a wheel lifts (Q < 0) at {at(curve['min_wheel_load'] < 0)}, down to "
@@ -331,7 +332,10 @@ def curve_safety(curve: np.ndarray, overrides: Mapping[str, float] | None = None
     if np.any(ok & (curve["max_unloading_ratio"] > UNLOADING_LIMIT)):
         warn.append(f"wheel-unloading ratio dQ/Q0 above {UNLOADING_LIMIT} at "
                     f"{at(ok & (curve['max_unloading_ratio'] > UNLOADING_LIMIT))}")
-    return dict(max_YQ=float(curve["max_YQ"][k_yq]), max_YQ_speed_kmh=float(v[k_yq]), nadal_limit=nadal,
+    if k_yq is not None and not resolved.all():
+        warn.append(f"Y/Q not resolved at {at(~resolved)}: its maximum is over the other speeds")
+    return dict(max_YQ=math.nan if k_yq is None else float(curve["max_YQ"][k_yq]),
+                max_YQ_speed_kmh=math.nan if k_yq is None else float(v[k_yq]), nadal_limit=nadal,
                 min_wheel_load_N=float(curve["min_wheel_load"][k_q]), static_wheel_load_N=Q0,
                 max_unloading_ratio=float(curve["max_unloading_ratio"][k_q]), unloading_limit=UNLOADING_LIMIT,
                 min_wheel_load_speed_kmh=float(v[k_q]), max_flange_force_N=float(curve["max_flange_force"][k_ph]),
