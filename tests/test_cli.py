@@ -26,11 +26,14 @@ from railfmu.analyses.bridge import resonance_curve
 from railfmu.analyses.metrics import summarize
 from railfmu.analyses.assessment import wheel_safety
 from railfmu.analyses.single_run import HISTORY, run_to_csv
+from railfmu.analyses.sweep import sweep
 from railfmu.cli import build_parser, main, prog_name
 from railfmu.cli.common import speed_range
 from railfmu.core.fmu import all_outputs
 from railfmu.core.results import read_csv
+from railfmu.core.errors import SimulationError
 from railfmu.core.simulate import simulate
+from railfmu.cosim.trains import TrackSpec, cosimulate
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -418,8 +421,6 @@ def test_a_coupled_run_that_fails_partway_keeps_the_steps_computed_before(tmp_pa
 def test_the_kept_steps_of_a_failed_run_are_those_of_the_same_run_stopped_before_it():
     """The partial result a SimulationError carries is the run itself, not an approximation: the
     same system run to just before the failure gives the same records, bit for bit."""
-    from railfmu.core.errors import SimulationError
-    from railfmu.cosim.trains import TrackSpec, cosimulate
     kw = dict(track=TrackSpec(spectrum="high", seed=1), vehicle_start_values={"maxIterations": 5})
     with pytest.raises(SimulationError) as info:
         cosimulate(1, 300.0, 2.0, **kw)
@@ -477,7 +478,6 @@ def test_the_loop_is_chosen_on_bridge_and_track_and_gives_the_same_files(tmp_pat
 
 
 def test_cosimulate_takes_the_loop_and_says_which_ran():
-    from railfmu.cosim.trains import cosimulate
     r = {loop: cosimulate(1, 250.0, 0.2, bridge=True, loop=loop) for loop in ("python", "compiled", "auto")}
     assert [r[k].info["loop"] for k in ("python", "compiled", "auto")] == ["python", "compiled", "compiled"]
     np.testing.assert_array_equal(r["python"].bridge["midspan.az"], r["compiled"].bridge["midspan.az"])
@@ -539,7 +539,6 @@ def test_report_passes_the_adaptive_step_to_its_sweep_and_names_it(tmp_path):
     row = _rows(out / "sweep" / "sweep.csv")[0]
     assert float(row["tolerance"]) == 1e-9 and float(row["h"]) == 2e-3
     # the same case through the library, with and without the adaptive step
-    from railfmu.analyses.sweep import sweep
     kw = dict(duration=20.0, workers=1, progress=False)
     adaptive = sweep([250.0], tmp_path / "a", sets={"tolerance": 1e-9, "h": 2e-3}, **kw)[0]
     fixed = sweep([250.0], tmp_path / "f", **kw)[0]

@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import time
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -16,6 +17,7 @@ import pytest
 
 from railfmu.analyses.assessment import track_summary, yq_maxima
 from railfmu.analyses.classify import LABELS
+import railfmu.analyses.sweep as sweep_module
 from railfmu.analyses.sweep import sweep
 from railfmu.analyses.sweep_table import CSV_NAME, read_rows, read_sweep
 from railfmu.core.errors import ParameterError
@@ -452,9 +454,6 @@ def test_the_flange_column_is_text_in_the_csv_and_spelled_out_on_screen(tmp_path
 def test_a_warning_in_a_sweep_case_reaches_the_sweeping_process_with_its_case(monkeypatch):
     """A case's warnings are not printed by the worker (with a source line, in a display the
     caller does not control) but returned with its row and raised again by the sweep."""
-    import railfmu.analyses.sweep as sweep_module
-    import warnings
-
     def warns(case, settings, fmu):
         warnings.warn("the window holds a transient", RuntimeWarning)
         return dict(case=case["case"], error="")
