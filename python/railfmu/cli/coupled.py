@@ -163,6 +163,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
             return 0
         r = _cosimulate_keeping(out, args.vehicles, speed, args.duration, bridge=bp, track=track_at(speed / KMH),
                                 **common, progress=progress_on(args))
+        _write_records(r, out)                 # first: a summary that fails keeps them
         sm = bridge_summary(r, f_cut, args.flange_angle, args.flange_mu)
         sm["safety"] = wheel_safety(r.vehicles, vsv, args.flange_angle, args.flange_mu)
         if not math.isfinite(sm["max_YQ"]):        # the record cannot resolve Y/Q: none reported anywhere
@@ -170,7 +171,6 @@ def cmd_bridge(args: argparse.Namespace) -> int:
         sm.update(deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE)
         sm.update(n0_hz=float(freqs[0]), vehicles=args.vehicles, span_m=args.span,
                   acceleration_low_pass_hz=f_cut, duration_s=r.info["duration"], loop=r.info["loop"], **settings)
-        _write_records(r, out)
         (out / "summary.json").write_text(json_text(sm))
         title = (f"{args.vehicles} vehicles at {speed:g} km/h on a {args.span:g} m span (n0 = {freqs[0]:.2f} Hz)"
                  + (f"\n{shown}" if shown else ""))
@@ -209,6 +209,7 @@ def cmd_track(args: argparse.Namespace) -> int:
         r = _cosimulate_keeping(out, args.vehicles, args.speed, args.duration, track=track, bridge=bridge, H=args.H,
                                 method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv,
                                 progress=progress_on(args), loop=args.loop)
+        _write_records(r, out)                 # first: a summary that fails keeps them
         a = truck_centre_offset(vsv)
         sm = track_summary(r, args.settle, a)
         sm["safety"] = wheel_safety(r.vehicles, vsv)
@@ -216,7 +217,6 @@ def cmd_track(args: argparse.Namespace) -> int:
                   track=(args.profile or f"{args.track} disturbance, seed {one_seed(args) or 1}"),
                   set=vsv, set_bridge=bridge or {},
                   sperling_note="weighting B(f) of docs/references.md, marked 'verify' there")
-        _write_records(r, out)
         (out / "summary.json").write_text(json_text(sm))
         fig = plot_track(r, out / "body_accelerations.png", a,
                          f"{args.speed:g} km/h, {sm['track']}" + (f"; {set_text(vsv)}" if vsv else ""),
