@@ -49,6 +49,13 @@ def _cli(*args: str, timeout: float = 300.0) -> subprocess.CompletedProcess:
                           timeout=timeout, stdin=subprocess.DEVNULL)
 
 
+def _sigint_as_a_terminal_gives_it() -> None:
+    """For a child that the test interrupts with SIGINT: its default disposition, as a command
+    typed at a terminal has it. A test run started in the background of a script (make test &)
+    inherits SIGINT ignored, and Python then keeps it ignored in every child it starts."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _one_error_line(stderr: str) -> str:
     """The one ``error:`` line of a refusal's stderr (asserting there is exactly one, and no traceback)."""
     assert "Traceback" not in stderr, stderr
@@ -302,7 +309,8 @@ def test_streamed_safety_figures_equal_those_of_the_whole_run(tmp_path, vehicle_
 def test_an_interrupted_run_keeps_its_rows_and_says_so(tmp_path, vehicle_fmu, sig, status):
     out = tmp_path / "run"
     p = subprocess.Popen([sys.executable, "-m", "railfmu", "run", "--duration", "3000", "--out", str(out)],
-                         env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                         env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         preexec_fn=_sigint_as_a_terminal_gives_it)
     csv_path = out / "outputs.csv"
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and (not csv_path.exists() or csv_path.stat().st_size < 100000):
@@ -361,7 +369,8 @@ def test_sigint_to_the_main_process_ends_the_continuations_and_their_workers(tmp
     processes, each running a branch of many seconds) are ended with it, at once."""
     p = subprocess.Popen([sys.executable, "-m", "railfmu", "stability", "--nonlinear", "--dwell", "120",
                           "--up-dwell", "120", "--out", str(tmp_path / "st")],
-                         env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                         env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         preexec_fn=_sigint_as_a_terminal_gives_it)
     deadline = time.monotonic() + 120
     workers: set[int] = set()
     while time.monotonic() < deadline and len(workers) < 2 and p.poll() is None:
