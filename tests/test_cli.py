@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -25,11 +26,14 @@ from railfmu.analyses.bridge import resonance_curve
 from railfmu.analyses.metrics import summarize
 from railfmu.analyses.assessment import wheel_safety
 from railfmu.analyses.single_run import HISTORY, run_to_csv
+from railfmu.analyses.sweep import sweep
 from railfmu.cli import build_parser, main, prog_name
 from railfmu.cli.common import speed_range
 from railfmu.core.fmu import all_outputs
 from railfmu.core.results import read_csv
+from railfmu.core.errors import SimulationError
 from railfmu.core.simulate import simulate
+from railfmu.cosim.trains import TrackSpec, cosimulate
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -43,6 +47,13 @@ def _env() -> dict:
 def _cli(*args: str, timeout: float = 300.0) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "railfmu", *args], env=_env(), capture_output=True, text=True,
                           timeout=timeout, stdin=subprocess.DEVNULL)
+
+
+def _sigint_as_a_terminal_gives_it() -> None:
+    """For a child that the test interrupts with SIGINT: its default disposition, as a command
+    typed at a terminal has it. A test run started in the background of a script (make test &)
+    inherits SIGINT ignored, and Python then keeps it ignored in every child it starts."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 def _one_error_line(stderr: str) -> str:
@@ -298,7 +309,8 @@ def test_streamed_safety_figures_equal_those_of_the_whole_run(tmp_path, vehicle_
 def test_an_interrupted_run_keeps_its_rows_and_says_so(tmp_path, vehicle_fmu, sig, status):
     out = tmp_path / "run"
     p = subprocess.Popen([sys.executable, "-m", "railfmu", "run", "--duration", "3000", "--out", str(out)],
-                         env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                         env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         preexec_fn=_sigint_as_a_terminal_gives_it)
     csv_path = out / "outputs.csv"
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and (not csv_path.exists() or csv_path.stat().st_size < 100000):
@@ -357,7 +369,8 @@ def test_sigint_to_the_main_process_ends_the_continuations_and_their_workers(tmp
     processes, each running a branch of many seconds) are ended with it, at once."""
     p = subprocess.Popen([sys.executable, "-m", "railfmu", "stability", "--nonlinear", "--dwell", "120",
                           "--up-dwell", "120", "--out", str(tmp_path / "st")],
-                         env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                         env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         preexec_fn=_sigint_as_a_terminal_gives_it)
     deadline = time.monotonic() + 120
     workers: set[int] = set()
     while time.monotonic() < deadline and len(workers) < 2 and p.poll() is None:
@@ -390,3 +403,159 @@ def test_a_resonance_curve_keeps_the_speeds_done_when_interrupted(tmp_path):
     assert kept.dtype.names == full.dtype.names
     for name in full.dtype.names:
         assert kept[name][0] == pytest.approx(full[name][0], rel=1e-9)
+
+
+# ------------------------------------------------------- a run that fails partway keeps its steps ----
+
+#: a force iteration cut to 5 iterations converges in free running but not at the first flange
+#: impact on the high-disturbance track at 300 km/h, some 0.8 s into the run
+FAILS_AT_THE_FIRST_IMPACT = ("--speed", "300", "--track", "high", "--set", "maxIterations=5", "--no-progress")
+
+
+@pytest.mark.parametrize("command,files", [("track", ("vehicle01.csv", "rail_vehicle01.csv")),
+                                           ("bridge", ("bridge.csv", "vehicle01.csv", "rail_vehicle01.csv"))])
+def test_a_coupled_run_that_fails_partway_keeps_the_steps_computed_before(tmp_path, command, files):
+    out = tmp_path / command
+    extra = ("--duration", "2", "--settle", "0.5") if command == "track" else ("--vehicles", "1")
+    r = _cli(command, *FAILS_AT_THE_FIRST_IMPACT, *extra, "--out", str(out))
+    assert r.returncode == 2 and "force iteration did not converge" in r.stderr and _one_error_line(r.stderr)
+    assert "kept the" in r.stderr and "computed before the failure" in r.stderr
+    kept = {name: read_csv(out / name) for name in files}
+    t = kept["vehicle01.csv"]["time"]
+    assert 0.1 < t[-1] < 1.5 and np.all(np.diff(t) > 0)          # failed partway, not at the start or end
+    assert all(len(a) == len(t) and a["time"][-1] == t[-1] for a in kept.values())
+    assert not (out / "summary.json").exists()                     # no summary of an unfinished run
+
+
+def test_the_kept_steps_of_a_failed_run_are_those_of_the_same_run_stopped_before_it():
+    """The partial result a SimulationError carries is the run itself, not an approximation: the
+    same system run to just before the failure gives the same records, bit for bit."""
+    kw = dict(track=TrackSpec(spectrum="high", seed=1), vehicle_start_values={"maxIterations": 5})
+    with pytest.raises(SimulationError) as info:
+        cosimulate(1, 300.0, 2.0, **kw)
+    part = info.value.partial
+    t_end = float(part.time[-1])
+    assert 0.1 < t_end < 1.5
+    whole = cosimulate(1, 300.0, t_end - 0.1, **kw)
+    n = len(whole.time)
+    for a, b in ((part.vehicles[0], whole.vehicles[0]), (part.tracks[0], whole.tracks[0])):
+        assert a.dtype == b.dtype
+        for name in a.dtype.names:
+            np.testing.assert_array_equal(a[name][:n], b[name])
+
+
+def test_a_y_q_the_step_cannot_resolve_is_said_so_not_printed_as_nan(tmp_path):
+    """At H = 0.1 s, 2 m of track at 250 km/h hold 0.3 samples: Y/Q and its 2 m mean are not
+    reported (a warning says why); the lines say 'not resolved at this H', summary.json holds null
+    (strict JSON) for both, in the crossing's figures and in its safety block alike."""
+    out = tmp_path / "b"
+    r = _cli("bridge", "--vehicles", "1", "--H", "0.1", "--no-progress", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    assert "nan" not in r.stdout.lower()
+    assert r.stdout.count("not resolved at this H") == 2, r.stdout
+    assert "Y/Q not reported" in r.stderr
+
+    def refuse(name):
+        raise ValueError(f"{name} in summary.json")
+    sm = json.loads((out / "summary.json").read_text(), parse_constant=refuse)
+    assert sm["max_YQ"] is None and sm["max_YQ_2m_mean"] is None and sm["safety"]["max_YQ"] is None
+    assert sm["max_deflection_m"] > 0                  # what the step does resolve is still there
+
+
+# -------------------------------------------------------------------------- the master's loop ----
+
+def test_the_loop_is_chosen_on_bridge_and_track_and_gives_the_same_files(tmp_path, profiles):
+    """--loop python and --loop compiled run the same FMI calls: the same bridge.csv, bit for bit,
+    and summary.json says which loop ran; a loop that cannot run the system is one error line."""
+    files = {}
+    for loop in ("python", "compiled"):
+        out = tmp_path / loop
+        r = _cli("bridge", "--vehicles", "1", "--duration", "0.5", "--loop", loop, "--no-progress", "--out", str(out))
+        assert r.returncode == 0, r.stderr
+        assert f"{loop} loop" in r.stdout
+        assert json.loads((out / "summary.json").read_text())["loop"] == loop
+        files[loop] = (out / "bridge.csv").read_bytes()
+    assert files["python"] == files["compiled"]
+    r = _cli("track", "--duration", "1", "--settle", "0.5", "--loop", "python", "--no-progress",
+             "--out", str(tmp_path / "t"))
+    assert r.returncode == 0 and json.loads((tmp_path / "t" / "summary.json").read_text())["loop"] == "python"
+    # a measured profile is a Python component: the compiled loop cannot step it
+    r = _cli("track", "--duration", "1", "--settle", "0.5", "--profile", str(profiles["good"]), "--loop", "compiled",
+             "--no-progress", "--out", str(tmp_path / "p"))
+    assert r.returncode == 2 and "loop" in _one_error_line(r.stderr)
+    assert not (tmp_path / "p").exists()
+
+
+def test_cosimulate_takes_the_loop_and_says_which_ran():
+    r = {loop: cosimulate(1, 250.0, 0.2, bridge=True, loop=loop) for loop in ("python", "compiled", "auto")}
+    assert [r[k].info["loop"] for k in ("python", "compiled", "auto")] == ["python", "compiled", "compiled"]
+    np.testing.assert_array_equal(r["python"].bridge["midspan.az"], r["compiled"].bridge["midspan.az"])
+    with pytest.raises(ValueError, match="loop"):
+        cosimulate(1, 250.0, 0.2, bridge=True, loop="fast")
+
+
+# ------------------------------------------- the adaptive step (--set tolerance, h) in every command ----
+
+#: the adaptive step at 2 ms (README, "The adaptive step on a work-precision diagram")
+ADAPTIVE = ("--set", "tolerance=1e-9", "--set", "h=2e-3")
+
+
+def _rows(path: Path) -> list[dict]:
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_sweep_passes_the_adaptive_step_to_the_fmu(tmp_path):
+    """The two values are swept parameters (columns of their own) and reach the FMU: the row
+    differs from the paper's fixed step, where it would be bit-identical were they dropped."""
+    rows = {}
+    for name, extra in (("adaptive", ADAPTIVE), ("fixed", ())):
+        r = _cli("sweep", "--speeds", "250:250:10", "--duration", "20", "--workers", "1", "--no-progress", *extra,
+                 "--out", str(tmp_path / name))
+        assert r.returncode == 0, r.stderr
+        rows[name] = _rows(tmp_path / name / "sweep.csv")[0]
+    assert float(rows["adaptive"]["tolerance"]) == 1e-9 and float(rows["adaptive"]["h"]) == 2e-3
+    assert rows["adaptive"]["max_abs_q1_mm"] != rows["fixed"]["max_abs_q1_mm"]
+    assert rows["adaptive"]["motion"] == rows["fixed"]["motion"]
+
+
+def test_stability_continuations_pass_the_adaptive_step_to_the_fmu(tmp_path):
+    """stability --nonlinear with the adaptive step: the continuations run with it (their rows
+    differ from the fixed step's), the flange column prints spelled out, and linear.json records
+    the values; the linear analysis, which has no time step, is the same."""
+    out = {}
+    for name, extra in (("adaptive", ADAPTIVE), ("fixed", ())):
+        out[name] = tmp_path / name
+        r = _cli("stability", "--nonlinear", "--top", "250", "--bottom", "240", "--up-from", "240", "--step", "10",
+                 "--fine-step", "0", "--dwell", "10", "--up-dwell", "10", *extra, "--out", str(out[name]))
+        assert r.returncode == 0, r.stderr
+        table = [ln.split(None, 4) for ln in r.stdout.splitlines() if re.match(r"\s+\d+(\.\d+)?\s+(yes|no)\s", ln)]
+        assert table and all(re.fullmatch(r"-|[1-4](, [1-4])*", t[4].strip()) for t in table), r.stdout
+    lin = {k: json.loads((p / "linear.json").read_text()) for k, p in out.items()}
+    assert lin["adaptive"]["set"] == {"tolerance": 1e-9, "h": 2e-3}
+    assert lin["adaptive"]["critical_speed_kmh"] == lin["fixed"]["critical_speed_kmh"]
+    down = {k: _rows(p / "continuation_down.csv") for k, p in out.items()}
+    assert [r["speed_kmh"] for r in down["adaptive"]] == [r["speed_kmh"] for r in down["fixed"]]
+    assert [r["max_abs_q1_mm"] for r in down["adaptive"]] != [r["max_abs_q1_mm"] for r in down["fixed"]]
+
+
+def test_report_passes_the_adaptive_step_to_its_sweep_and_names_it(tmp_path):
+    out = tmp_path / "rep"
+    r = _cli("report", "--duration", "20", "--speeds", "250:250:10", "--dwell", "10", "--up-dwell", "10",
+             "--bottom", "240", "--workers", "1", "--no-progress", *ADAPTIVE, "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    assert "`tolerance = 1e-09`, `h = 0.002`" in (out / "report.md").read_text()
+    row = _rows(out / "sweep" / "sweep.csv")[0]
+    assert float(row["tolerance"]) == 1e-9 and float(row["h"]) == 2e-3
+    # the same case through the library, with and without the adaptive step
+    kw = dict(duration=20.0, workers=1, progress=False)
+    adaptive = sweep([250.0], tmp_path / "a", sets={"tolerance": 1e-9, "h": 2e-3}, **kw)[0]
+    fixed = sweep([250.0], tmp_path / "f", **kw)[0]
+    assert float(row["max_abs_q1_mm"]) == adaptive["max_abs_q1_mm"] != fixed["max_abs_q1_mm"]
+
+
+def test_a_dwell_shorter_than_the_continuation_window_names_the_option(tmp_path, capsys):
+    for argv in (["stability", "--nonlinear", "--dwell", "5"], ["report", "--up-dwell", "5", "--out", str(tmp_path / "r")]):
+        line = _refused(capsys, argv)
+        assert ("--dwell" in line or "--up-dwell" in line) and "window" not in line
+    assert not (tmp_path / "r").exists()

@@ -191,8 +191,8 @@ def track_summary(res, settle: float, a: float) -> dict:
         out.append(dict(vehicle=k + 1, Wz_lateral=max(wz[f"lateral_{p}"] for p in ("centre", "truck1", "truck2")),
                         Wz_vertical=max(wz[f"vertical_{p}"] for p in ("centre", "truck1", "truck2")), Wz=wz,
                         max_YQ=yq, max_YQ_2m_mean=yq2,
-                        max_abs_body_lateral_acc=float(np.max(np.abs(acc["lateral_centre"]))),
-                        max_abs_body_vertical_acc=float(np.max(np.abs(acc["vertical_centre"])))))
+                        max_abs_body_lateral_acc_ms2=float(np.max(np.abs(acc["lateral_centre"]))),
+                        max_abs_body_vertical_acc_ms2=float(np.max(np.abs(acc["vertical_centre"])))))
     return dict(vehicles=out, settle_s=settle)
 
 
@@ -285,11 +285,20 @@ def wheel_safety(records: Sequence[np.ndarray], overrides: Mapping[str, float] |
                 warnings=warn)
 
 
+#: what a Y/Q that the record cannot resolve (nan: check_yq_sampling refused it) prints as
+YQ_NOT_RESOLVED = "not resolved at this H"
+
+
+def yq_text(x: float, fmt: str = ".3f") -> str:
+    """A Y/Q figure as the commands print it; YQ_NOT_RESOLVED for nan (a record too coarse for it)."""
+    return format(x, fmt) if math.isfinite(x) else YQ_NOT_RESOLVED
+
+
 def safety_line(s: Mapping) -> str:
     """One line with Y/Q, Nadal's limit and the wheel-unloading ratio together (a wheel_safety
     result), as every command prints it."""
     rail = "rigid rail" if s["rail"]["k_r"] == 0 else f"rail k_r = {s['rail']['k_r']:.3g} N/m, c_r = {s['rail']['c_r']:.3g} N s/m"
-    return (f"max Y/Q {s['max_YQ']:.3f} (Nadal limit {s['nadal_limit']:.2f}), wheel unloading dQ/Q0 "
+    return (f"max Y/Q {yq_text(s['max_YQ'])} (Nadal limit {s['nadal_limit']:.2f}), wheel unloading dQ/Q0 "
             f"{s['max_unloading_ratio']:.2f} (limit {s['unloading_limit']:g}; Q min {s['min_wheel_load_N'] / 1e3:.1f} kN, "
             f"Q0 {s['static_wheel_load_N'] / 1e3:.1f} kN), max flange force {s['max_flange_force_N'] / 1e3:.1f} kN "
             f"({rail})")
@@ -305,8 +314,9 @@ def curve_safety(curve: np.ndarray, overrides: Mapping[str, float] | None = None
     Q0, bound, nadal = static_wheel_load(p), flange_force_bound(p), nadal_limit(flange_angle, flange_mu)
     v = curve["speed_kmh"]
     at = lambda mask: ", ".join(f"{x:g}" for x in v[mask]) + " km/h"
-    k_yq, k_q, k_ph = (int(np.nanargmax(curve["max_YQ"])), int(np.argmin(curve["min_wheel_load"])),
-                       int(np.argmax(curve["max_flange_force"])))
+    resolved = np.isfinite(curve["max_YQ"])      # nan: a crossing whose step cannot resolve Y/Q
+    k_yq = int(np.nanargmax(curve["max_YQ"])) if resolved.any() else None
+    k_q, k_ph = int(np.argmin(curve["min_wheel_load"])), int(np.argmax(curve["max_flange_force"]))
     warn = []
     if np.any(curve["min_wheel_load"] < 0):
         warn.append(f"a wheel lifts (Q < 0) at {at(curve['min_wheel_load'] < 0)}, down to "
@@ -322,7 +332,10 @@ def curve_safety(curve: np.ndarray, overrides: Mapping[str, float] | None = None
     if np.any(ok & (curve["max_unloading_ratio"] > UNLOADING_LIMIT)):
         warn.append(f"wheel-unloading ratio dQ/Q0 above {UNLOADING_LIMIT} at "
                     f"{at(ok & (curve['max_unloading_ratio'] > UNLOADING_LIMIT))}")
-    return dict(max_YQ=float(curve["max_YQ"][k_yq]), max_YQ_speed_kmh=float(v[k_yq]), nadal_limit=nadal,
+    if k_yq is not None and not resolved.all():
+        warn.append(f"Y/Q not resolved at {at(~resolved)}: its maximum is over the other speeds")
+    return dict(max_YQ=math.nan if k_yq is None else float(curve["max_YQ"][k_yq]),
+                max_YQ_speed_kmh=math.nan if k_yq is None else float(v[k_yq]), nadal_limit=nadal,
                 min_wheel_load_N=float(curve["min_wheel_load"][k_q]), static_wheel_load_N=Q0,
                 max_unloading_ratio=float(curve["max_unloading_ratio"][k_q]), unloading_limit=UNLOADING_LIMIT,
                 min_wheel_load_speed_kmh=float(v[k_q]), max_flange_force_N=float(curve["max_flange_force"][k_ph]),

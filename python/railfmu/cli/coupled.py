@@ -6,20 +6,24 @@ figures, whose axes say their units."""
 from __future__ import annotations
 
 import argparse
-import json
+import math
 import sys
+from pathlib import Path
 
-
-from ..analyses.assessment import DECK_LIMIT_SOURCE, DECK_LIMITS, curve_safety, track_summary, wheel_safety
+from ..analyses.assessment import (DECK_LIMIT_SOURCE, DECK_LIMITS, curve_safety, track_summary, wheel_safety,
+                                   yq_text)
 from ..analyses.bridge import CURVE_DTYPE, acceleration_cutoff, bridge_summary, deck_frequencies, refined_resonance_curve
+from ..core.errors import SimulationError
 from ..core.fmu import model_parameter
 from ..core.results import CSV_FORMAT, write_csv
 from ..core.units import KMH
 from ..cosim.components import ProfileComponent
+from ..cosim.compiled import check_loop
+from ..cosim.master import Master
 from ..cosim.ssp import write_ssp
-from ..cosim.trains import VEHICLE_SPACING, TrackSpec, cosimulate, truck_centre_offset, vehicle_name
+from ..cosim.trains import VEHICLE_SPACING, CosimResult, TrackSpec, cosimulate, truck_centre_offset, vehicle_name
 from ..plots import plot_bridge, plot_resonance, plot_track, plot_wheels
-from .common import (SPEED_IS_AN_OPTION, UsageError, add_progress, add_seeds, add_speed_range, non_negative,
+from .common import (SPEED_IS_AN_OPTION, UsageError, add_progress, add_seeds, add_speed_range, json_text, non_negative,
                      one_seed, output_dir, output_file, parse_set, print_safety, progress_on, set_text, speed_kmh,
                      speed_range)
 
@@ -66,6 +70,33 @@ def _warn_rail_damper_with_held_inputs(vsv: dict, H: float) -> None:
               file=sys.stderr)
 
 
+def _write_records(r: CosimResult, out: Path) -> list[Path]:
+    """The records of a co-simulation as CSV files in `out`: bridge.csv (with a bridge),
+    vehicleNN.csv per vehicle, rail_vehicle01.csv (the first vehicle's track, with one)."""
+    files = []
+    if r.bridge is not None:
+        files.append(write_csv(r.bridge, out / "bridge.csv"))
+    for k, veh in enumerate(r.vehicles):
+        files.append(write_csv(veh, out / f"{vehicle_name(k)}.csv"))
+    if r.tracks:
+        files.append(write_csv(r.tracks[0], out / "rail_vehicle01.csv"))
+    return files
+
+
+def _cosimulate_keeping(out: Path, *args, **kwargs) -> CosimResult:
+    """cosimulate(*args, **kwargs); when it fails partway, the steps finished before are written
+    to `out` (as _write_records) and said so on stderr, then the failure goes on to the caller."""
+    try:
+        return cosimulate(*args, **kwargs)
+    except SimulationError as exc:
+        part = exc.partial
+        if isinstance(part, CosimResult) and len(part.time) > 1:
+            files = _write_records(part, out)
+            print(f"kept the {part.time[-1]:g} s computed before the failure (of {part.info['duration']:g} s) in "
+                  + ", ".join(str(f) for f in files), file=sys.stderr)
+        raise
+
+
 def cmd_bridge(args: argparse.Namespace) -> int:
     speeds = speed_range(args)
     if speeds is not None and args.speed is not None:
@@ -73,6 +104,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
     if speeds is None and args.refine != 1.0:
         raise UsageError("--refine without a speed range: there is no resonance curve to refine")
     speed = 250.0 if args.speed is None else args.speed
+    check_loop(args.loop, args.method)        # refused before any crossing runs
     bp = _bridge_params(args)
     freqs = deck_frequencies(bp)
     f_cut = acceleration_cutoff(freqs)
@@ -80,7 +112,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
     track_at = (lambda v: _track_arg(args, v))
     track_at(speed / KMH)                    # refuse a bad --track / --profile / --seed before computing
     _warn_rail_damper_with_held_inputs(vsv, args.H)
-    common = dict(H=args.H, method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv)
+    common = dict(H=args.H, method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv, loop=args.loop)
     settings = dict(set=vsv, set_bridge=bp, H_s=args.H, method=args.method, lead_in_m=args.lead_in,
                     track=args.profile or (f"{args.track} disturbance, seed {one_seed(args) or 1}"
                                            if args.track in ("low", "high") else "none"))
@@ -117,7 +149,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
                            resonance_speeds_kmh={str(i): v for i, v in curve.resonance_speeds_kmh},
                            deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE,
                            safety=curve_safety(arr, vsv, args.flange_angle, args.flange_mu), **settings)
-            (out / "resonance.json").write_text(json.dumps(summary, indent=2))
+            (out / "resonance.json").write_text(json_text(summary))
             print(f"n0 = {freqs[0]:.3f} Hz; resonance speeds n0*s/i (s = {VEHICLE_SPACING:g} m): "
                   + ", ".join(f"{v:.0f} km/h (i={i})" for i, v in curve.resonance_speeds_kmh))
             for p in curve.peaks:
@@ -129,29 +161,29 @@ def cmd_bridge(args: argparse.Namespace) -> int:
             print_safety(summary["safety"])
             print(f"wrote {csv}, {fig}, {out / 'resonance.json'}")
             return 0
-        r = cosimulate(args.vehicles, speed, args.duration, bridge=bp, track=track_at(speed / KMH), **common,
-                       progress=progress_on(args))
+        r = _cosimulate_keeping(out, args.vehicles, speed, args.duration, bridge=bp, track=track_at(speed / KMH),
+                                **common, progress=progress_on(args))
+        _write_records(r, out)                 # first: a summary that fails keeps them
         sm = bridge_summary(r, f_cut, args.flange_angle, args.flange_mu)
         sm["safety"] = wheel_safety(r.vehicles, vsv, args.flange_angle, args.flange_mu)
+        if not math.isfinite(sm["max_YQ"]):        # the record cannot resolve Y/Q: none reported anywhere
+            sm["safety"]["max_YQ"] = math.nan
         sm.update(deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE)
         sm.update(n0_hz=float(freqs[0]), vehicles=args.vehicles, span_m=args.span,
-                  acceleration_low_pass_hz=f_cut, duration_s=r.info["duration"], **settings)
-        write_csv(r.bridge, out / "bridge.csv")
-        for k, veh in enumerate(r.vehicles):
-            write_csv(veh, out / f"{vehicle_name(k)}.csv")
-        (out / "summary.json").write_text(json.dumps(sm, indent=2))
+                  acceleration_low_pass_hz=f_cut, duration_s=r.info["duration"], loop=r.info["loop"], **settings)
+        (out / "summary.json").write_text(json_text(sm))
         title = (f"{args.vehicles} vehicles at {speed:g} km/h on a {args.span:g} m span (n0 = {freqs[0]:.2f} Hz)"
                  + (f"\n{shown}" if shown else ""))
         f1 = plot_bridge(r, out / "bridge_response.png", f_cut, title)
         f2 = plot_wheels(r, out / "wheel_loads.png", sm["nadal_limit"], title)
     print(f"bridge   L = {args.span:g} m, n0 = {freqs[0]:.3f} Hz; {args.vehicles} vehicles at {speed:g} km/h, "
-          f"{r.info['duration']:.2f} s simulated, H = {args.H * 1e3:g} ms ({args.method})"
+          f"{r.info['duration']:.2f} s simulated, H = {args.H * 1e3:g} ms ({args.method}, {r.info['loop']} loop)"
           + (f"; {shown}" if shown else ""))
     print(f"midspan  max deflection {sm['max_deflection_m'] * 1e3:.3f} mm, max |acceleration| "
           f"{sm['max_deck_acceleration_ms2']:.3f} m/s² ({args.deck} deck limit {limit:g} m/s², unconfirmed: "
           f"{'exceeded' if sm['max_deck_acceleration_ms2'] > limit else 'met'})")
     print(f"wheels   Q from {sm['min_wheel_load_N'] / 1e3:.1f} to {sm['max_wheel_load_N'] / 1e3:.1f} kN; max 2 m mean "
-          f"of Y/Q {sm['max_YQ_2m_mean']:.3f} (0.8)")
+          f"of Y/Q {yq_text(sm['max_YQ_2m_mean'])} (0.8)")
     print_safety(sm["safety"])
     print(f"wrote {out / 'bridge.csv'}, vehicle*.csv, {f1}, {f2}, {out / 'summary.json'}")
     return 0
@@ -170,23 +202,22 @@ def cmd_track(args: argparse.Namespace) -> int:
     if track is None:
         raise UsageError("--track none without --profile: nothing to run on")
     vsv = _vehicle_params(args)
+    check_loop(args.loop, args.method)
     _warn_rail_damper_with_held_inputs(vsv, args.H)
     bridge = _bridge_params(args) if args.bridge else None
     with output_dir(args.out) as out:
-        r = cosimulate(args.vehicles, args.speed, args.duration, track=track, bridge=bridge, H=args.H,
-                       method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv, progress=progress_on(args))
+        r = _cosimulate_keeping(out, args.vehicles, args.speed, args.duration, track=track, bridge=bridge, H=args.H,
+                                method=args.method, lead_in=args.lead_in, vehicle_start_values=vsv,
+                                progress=progress_on(args), loop=args.loop)
+        _write_records(r, out)                 # first: a summary that fails keeps them
         a = truck_centre_offset(vsv)
         sm = track_summary(r, args.settle, a)
         sm["safety"] = wheel_safety(r.vehicles, vsv)
-        sm.update(speed_kmh=args.speed, duration_s=args.duration, H_s=args.H, method=args.method,
+        sm.update(speed_kmh=args.speed, duration_s=args.duration, H_s=args.H, method=args.method, loop=r.info["loop"],
                   track=(args.profile or f"{args.track} disturbance, seed {one_seed(args) or 1}"),
                   set=vsv, set_bridge=bridge or {},
                   sperling_note="weighting B(f) of docs/references.md, marked 'verify' there")
-        for k, veh in enumerate(r.vehicles):
-            write_csv(veh, out / f"{vehicle_name(k)}.csv")
-        if r.tracks:
-            write_csv(r.tracks[0], out / "rail_vehicle01.csv")
-        (out / "summary.json").write_text(json.dumps(sm, indent=2))
+        (out / "summary.json").write_text(json_text(sm))
         fig = plot_track(r, out / "body_accelerations.png", a,
                          f"{args.speed:g} km/h, {sm['track']}" + (f"; {set_text(vsv)}" if vsv else ""),
                          settle=args.settle)
@@ -194,8 +225,8 @@ def cmd_track(args: argparse.Namespace) -> int:
           f"(ride indices after {args.settle:g} s)" + (f"; {set_text(vsv)}" if vsv else ""))
     for v in sm["vehicles"]:
         print(f"vehicle {v['vehicle']:2d}  Sperling Wz lateral {v['Wz_lateral']:.2f}, vertical {v['Wz_vertical']:.2f}"
-              f"  (max body acceleration lateral {v['max_abs_body_lateral_acc']:.3f}, vertical "
-              f"{v['max_abs_body_vertical_acc']:.3f} m/s²)  max Y/Q {v['max_YQ']:.3f}")
+              f"  (max body acceleration lateral {v['max_abs_body_lateral_acc_ms2']:.3f}, vertical "
+              f"{v['max_abs_body_vertical_acc_ms2']:.3f} m/s²)  max Y/Q {yq_text(v['max_YQ'])}")
     print_safety(sm["safety"])
     print(f"wrote vehicle*.csv, {fig}, {out / 'summary.json'}")
     return 0
@@ -251,6 +282,9 @@ def _common(p: argparse.ArgumentParser, vehicles: int, runs: bool = True) -> Non
     if runs:
         p.add_argument("--method", choices=("gauss-seidel", "jacobi", "strong"), default="gauss-seidel",
                        help="coupling scheme: strong iterates each step (second order; README, Coupling schemes)")
+        p.add_argument("--loop", choices=Master.LOOPS, default="auto",
+                       help="the master's loop: compiled (FMI 2.0 FMUs, gauss-seidel or jacobi), python (the "
+                            "reference path), or auto (compiled where it can run the system); results are the same")
     else:
         p.add_argument("--method", default=None, help=argparse.SUPPRESS)
     p.add_argument("--set", action="append", metavar="NAME=VALUE",

@@ -15,7 +15,7 @@ from ..analyses.continuation import Kick, nonlinear_analysis
 from ..analyses.linear import linear_critical_speed
 from ..analyses.sweep import sweep
 from ..analyses.sweep_table import CSV_NAME, write_table
-from ..report import EarlierResults, make_report
+from ..report import EarlierResults, make_report, wheelsets_text
 from .common import (Terminated, UsageError, add_progress, add_seeds, add_speed_range, output_dir, parse_seeds, parse_set,
                      positive, progress_on, speed_range)
 
@@ -44,6 +44,19 @@ def parse_grid(items: Sequence[str] | None) -> dict[str, list[float]]:
             vals.append(x)
         out.setdefault(k, []).extend(vals)
     return out
+
+
+#: the last part of each continuation speed that is summarised, s (nonlinear_analysis's window)
+CONTINUATION_WINDOW_S = 10.0
+
+
+def _refuse_short_dwell(args: argparse.Namespace) -> None:
+    """A dwell shorter than the window each continuation speed is summarised over is a usage
+    error naming the option (the library's refusal would name its own argument, window)."""
+    for flag, x in (("--dwell", args.dwell), ("--up-dwell", args.up_dwell)):
+        if x < CONTINUATION_WINDOW_S:
+            raise UsageError(f"{flag} {x:g} s: shorter than the last {CONTINUATION_WINDOW_S:g} s of each speed that "
+                             "the continuation summarises")
 
 
 def _refuse_workers_with_scheduler(args: argparse.Namespace) -> None:
@@ -75,7 +88,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             return 128 + getattr(exc, "signum", signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT)
     order = sorted(range(len(rows)), key=lambda k: (rows["case"][k].split(";")[1:], rows["speed_kmh"][k]))
     track = "Wz_lateral" in (rows.dtype.names or ())
-    print(f"{'case':<40} {'motion':<9} {'max|q1| mm':>10} {'f Hz':>6} {'flange':>6}"
+    print(f"{'case':<40} {'motion':<9} {'max|q1| mm':>10} {'f Hz':>6} {'flange':>10}"
           + (f" {'Wz lat':>6} {'Wz vert':>7} {'max Y/Q':>7}" if track else ""))
     for k in order:
         r = rows[k]
@@ -83,7 +96,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             print(f"{r['case']:<40} failed: {r['error']}")
         else:
             print(f"{r['case']:<40} {r['motion']:<9} {r['max_abs_q1_mm']:10.4g} {r['crossing_frequency_hz']:6.3f} "
-                  f"{r['flange_wheelsets'] or '-':>6}"
+                  f"{wheelsets_text(r['flange_wheelsets']):>10}"
                   + (f" {r['Wz_lateral']:6.2f} {r['Wz_vertical']:7.2f} {r['max_YQ']:7.3f}" if track else ""))
     print(f"wrote {Path(args.out) / CSV_NAME} ({len(rows)} rows)")
     return 1 if any(rows["error"]) else 0
@@ -93,6 +106,8 @@ def cmd_stability(args: argparse.Namespace) -> int:
     sv = parse_set(args.set)
     if args.out is not None and not args.nonlinear:
         raise UsageError("stability --out without --nonlinear: only the continuations write files")
+    if args.nonlinear:
+        _refuse_short_dwell(args)
     if args.out is None:
         return _stability(args, sv, None)
     with output_dir(args.out) as out:       # checked writable before the continuations compute
@@ -113,15 +128,16 @@ def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
             set=sv, fmi_version=f"{args.fmi}.0"), indent=2))
     na = nonlinear_analysis(top_kmh=args.top, bottom_kmh=args.bottom, up_from_kmh=args.up_from, step_kmh=args.step,
                             fine_step_kmh=args.fine_step or None, dwell=args.dwell, up_dwell=args.up_dwell,
-                            start_values=sv, kick=Kick(amplitude_m=args.kick), parallel=True, fmi_version=args.fmi)
+                            window=CONTINUATION_WINDOW_S, start_values=sv, kick=Kick(amplitude_m=args.kick),
+                            parallel=True, fmi_version=args.fmi)
     if out is not None:                     # written first: what follows only prints
         write_table(out / "continuation_down.csv", na.down)
         write_table(out / "continuation_up.csv", na.up)
     for name, rows in (("down", na.down), ("up", na.up)):
-        print(f"\ncontinuation {name}: {'speed km/h':>10} {'hunting':>8} {'max|q1| mm':>10} {'max|u| mm':>10} {'flange':>6}")
+        print(f"\ncontinuation {name}: {'speed km/h':>10} {'hunting':>8} {'max|q1| mm':>10} {'max|u| mm':>10} {'flange':>10}")
         for r in rows:
             print(f"{'':>18}{r['speed_kmh']:10g} {'yes' if r['hunting'] else 'no':>8} {r['max_abs_q1_mm']:10.4g} "
-                  f"{r['max_abs_u_mm']:10.4g} {r['flange_wheelsets'] or '-':>6}")
+                  f"{r['max_abs_u_mm']:10.4g} {wheelsets_text(r['flange_wheelsets']):>10}")
     c = na.critical
     fmt = lambda x: "-" if x is None else f"{x:g}"  # noqa: E731
     print(f"\nnonlinear critical speed {fmt(c.speed_kmh)} km/h (hunting gone at {fmt(c.down_first_quiet)} km/h)")
@@ -135,6 +151,7 @@ def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
 def cmd_report(args: argparse.Namespace) -> int:
     speeds = speed_range(args)
     _refuse_workers_with_scheduler(args)
+    _refuse_short_dwell(args)
     with output_dir(args.out) as out:
         try:
             path = make_report(out, duration=args.duration, speeds_kmh=speeds, dwell=args.dwell,
