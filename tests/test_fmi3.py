@@ -136,7 +136,7 @@ def test_q_and_its_kin_are_float64_arrays_of_23_without_a_unit(vehicle3):
                           "q_start": ("m", "rad"), "qd_start": ("m/s", "rad/s")}.items():
         v = vehicle3.by_name[n]
         assert v.type == "Float64" and [int(d.start) for d in v.dimensions] == [23] and unit(v) is None
-        assert f"[1] " in v.description and f"({lin});" in v.description and f"({ang})" in v.description
+        assert "[1] " in v.description and f"({lin});" in v.description and f"({ang})" in v.description
     # the per-wheelset scalars keep their SI units
     assert unit(vehicle3.by_name["wheelset[1].y"]) == "m"
 

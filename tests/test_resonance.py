@@ -7,7 +7,6 @@ import math
 import warnings
 
 import numpy as np
-import pytest
 
 from railfmu.analyses.bridge import golden_section_max, local_maxima, refined_resonance_curve
 from railfmu.cosim import VEHICLE_SPACING, start_values_of
