@@ -111,16 +111,25 @@ static void harmonics(double t, int N, double *sn, double *cn)
     }
 }
 
+int bb_shapes(const bb_beam *b, double x, double *sn, double *cn)
+{
+    if (!(x >= 0.0 && x <= b->L)) return 0; /* off the span: no load, no motion */
+    harmonics(M_PI * x / b->L, b->n, sn, cn);
+    return 1;
+}
+
+void bb_modal_forcing_add(const bb_beam *b, double F, const double *sn, double *f)
+{
+    const double scale = 2.0 / (b->m * b->L);
+    for (int k = 0; k < b->n; k++) f[k] += scale * F * sn[k];
+}
+
 void bb_modal_forcing(const bb_beam *b, int nloads, const double *x, const double *F, double *f)
 {
     double sn[BB_MAX_MODES];
-    const double scale = 2.0 / (b->m * b->L);
     for (int k = 0; k < b->n; k++) f[k] = 0.0;
-    for (int j = 0; j < nloads; j++) {
-        if (F[j] == 0.0 || !(x[j] >= 0.0 && x[j] <= b->L)) continue; /* off the span: no load */
-        harmonics(M_PI * x[j] / b->L, b->n, sn, NULL);
-        for (int k = 0; k < b->n; k++) f[k] += scale * F[j] * sn[k];
-    }
+    for (int j = 0; j < nloads; j++)
+        if (F[j] != 0.0 && bb_shapes(b, x[j], sn, NULL)) bb_modal_forcing_add(b, F[j], sn, f);
 }
 
 void bb_set_accelerations(bb_beam *b, const double *f)
@@ -141,14 +150,13 @@ void bb_step(bb_beam *b, const double *f0, const double *f1)
     bb_set_accelerations(b, f1);
 }
 
-void bb_moving_point(const bb_beam *b, double x, double v, double *w, double *wdot, double *wddot)
+void bb_moving_point_at(const bb_beam *b, const double *sn, const double *cn, double v, double *w, double *wdot,
+                        double *wddot)
 {
-    double sn[BB_MAX_MODES], cn[BB_MAX_MODES];
     *w = 0.0;
     *wdot = 0.0;
     if (wddot) *wddot = 0.0;
-    if (!(x >= 0.0 && x <= b->L)) return;
-    harmonics(M_PI * x / b->L, b->n, sn, cn);
+    if (!sn) return;
     for (int k = 0; k < b->n; k++) {
         const double kn = (k + 1) * M_PI / b->L;
         *w += b->q[k] * sn[k];
@@ -163,17 +171,29 @@ void bb_moving_point(const bb_beam *b, double x, double v, double *w, double *wd
     *wddot = a;
 }
 
-void bb_point(const bb_beam *b, double x, double *w, double *wdd)
+void bb_moving_point(const bb_beam *b, double x, double v, double *w, double *wdot, double *wddot)
 {
-    double sn[BB_MAX_MODES];
+    double sn[BB_MAX_MODES], cn[BB_MAX_MODES];
+    const int on = bb_shapes(b, x, sn, cn);
+    bb_moving_point_at(b, on ? sn : NULL, cn, v, w, wdot, wddot);
+}
+
+void bb_point_at(const bb_beam *b, const double *sn, double *w, double *wdd)
+{
     *w = 0.0;
     *wdd = 0.0;
-    if (!(x >= 0.0 && x <= b->L)) return;
-    harmonics(M_PI * x / b->L, b->n, sn, NULL);
+    if (!sn) return;
     for (int k = 0; k < b->n; k++) {
         *w += b->q[k] * sn[k];
         *wdd += b->qdd[k] * sn[k];
     }
+}
+
+void bb_point(const bb_beam *b, double x, double *w, double *wdd)
+{
+    double sn[BB_MAX_MODES];
+    const int on = bb_shapes(b, x, sn, NULL);
+    bb_point_at(b, on ? sn : NULL, w, wdd);
 }
 
 void bb_modal_forcing_rate(const bb_beam *b, int nloads, const double *x, const double *F, const double *Fdot,

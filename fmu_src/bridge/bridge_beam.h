@@ -35,6 +35,17 @@ int bb_init(bb_beam *b, double L, double EI, double m, double zeta, int n);
 #define BB_SERIES_BELOW 1e-3
 void bb_set_step(bb_beam *b, double H);
 
+/* The mode shapes at x (m): sn[k] = phi_{k+1}(x) = sin((k + 1) pi x / L) and, if cn is not NULL,
+ * cn[k] = cos((k + 1) pi x / L), for the beam's n modes. Returns 1, or 0 (sn, cn untouched) for x
+ * outside [0, L]. sn does not depend on whether cn is asked for, and two beams of the same L and n
+ * have the same shapes to the bit: computed once, they serve every function below that takes them. */
+int bb_shapes(const bb_beam *b, double x, double *sn, double *cn);
+
+/* Adds one point load F (N) with the mode shapes sn at its position (bb_shapes) to the modal
+ * forcing f; bb_modal_forcing is f = 0 followed by this for each load on the span with F != 0, in
+ * order. */
+void bb_modal_forcing_add(const bb_beam *b, double F, const double *sn, double *f);
+
 /* Modal forcing per unit modal mass, f_n = (2/(m L)) sum_k F_k phi_n(x_k), of `nloads` point
  * loads F_k (N) at x_k (m); loads outside [0, L] contribute nothing. */
 void bb_modal_forcing(const bb_beam *b, int nloads, const double *x, const double *F, double *f);
@@ -52,8 +63,14 @@ void bb_set_accelerations(bb_beam *b, const double *f);
  * convective ones: the point moves through the deflected, moving shape). Zero outside [0, L]. */
 void bb_moving_point(const bb_beam *b, double x, double v, double *w, double *wdot, double *wddot);
 
+/* bb_moving_point from the shapes sn, cn at x (bb_shapes; both NULL off the span: all zero). */
+void bb_moving_point_at(const bb_beam *b, const double *sn, const double *cn, double v, double *w, double *wdot,
+                        double *wddot);
+
 /* Deflection and acceleration at x (m). Zero outside [0, L]. */
 void bb_point(const bb_beam *b, double x, double *w, double *wdd);
+/* bb_point from the shapes sn at x (bb_shapes; NULL off the span: both zero). */
+void bb_point_at(const bb_beam *b, const double *sn, double *w, double *wdd);
 
 /* Rate of the modal forcing, fdot_n = (2/(m L)) sum_k (F_k' phi_n(x_k) + F_k v phi_n'(x_k)), of
  * point loads F_k (N) at x_k (m) changing at F_k' (N/s) and moving at v (m/s); loads outside

@@ -23,25 +23,43 @@ static void read_loads(const double *val, double *x, double *Fz, double *Fy)
 
 
 /* Rail motion under each load at x_end (position, rate and vertical acceleration along the moving
- * load), midspan response; from the current modal state. */
+ * load), midspan response; from the current modal state. The two beams span the same L with the
+ * same modes (model_state_valid), so each position's mode shapes are computed once for both. */
 static void update_outputs(fmu_instance *in)
 {
     ModelData *d = &in->s.d;
     double *val = in->s.val;
+    double sn[BB_MAX_MODES], cn[BB_MAX_MODES];
     for (int k = 0; k < N_LOADS; k++) {
         double z, vz, az, y, vy;
-        bb_moving_point(&d->vert, d->x_end[k], d->v, &z, &vz, &az);
-        bb_moving_point(&d->lat, d->x_end[k], d->v, &y, &vy, NULL);
+        const int on = bb_shapes(&d->vert, d->x_end[k], sn, cn);
+        bb_moving_point_at(&d->vert, on ? sn : NULL, cn, d->v, &z, &vz, &az);
+        bb_moving_point_at(&d->lat, on ? sn : NULL, cn, d->v, &y, &vy, NULL);
         val[VR_load_z(k + 1)] = z;
         val[VR_load_vz(k + 1)] = vz;
         val[VR_load_az(k + 1)] = az;
         val[VR_load_y(k + 1)] = y;
         val[VR_load_vy(k + 1)] = vy;
     }
-    const double xm = 0.5 * d->vert.L;
-    bb_point(&d->vert, xm, &val[VR_midspan_z], &val[VR_midspan_az]);
-    bb_point(&d->lat, xm, &val[VR_midspan_y], &val[VR_midspan_ay]);
+    const int on = bb_shapes(&d->vert, 0.5 * d->vert.L, sn, NULL);
+    bb_point_at(&d->vert, on ? sn : NULL, &val[VR_midspan_z], &val[VR_midspan_az]);
+    bb_point_at(&d->lat, on ? sn : NULL, &val[VR_midspan_y], &val[VR_midspan_ay]);
     val[VR_time] = in->s.time;
+}
+
+/* The modal forcing of both beams at the loads' positions x and forces F_z, F_y (bb_modal_forcing
+ * of each), with each position's mode shapes computed once for both beams; every f_n sums the
+ * same terms in the same order as bb_modal_forcing, so the result is the same to the bit. */
+static void modal_forcing_both(const ModelData *d, const double *x, const double *Fz, const double *Fy, double *fz,
+                               double *fy)
+{
+    double sn[BB_MAX_MODES];
+    for (int k = 0; k < d->vert.n; k++) fz[k] = fy[k] = 0.0;
+    for (int j = 0; j < N_LOADS; j++) {
+        if ((Fz[j] == 0.0 && Fy[j] == 0.0) || !bb_shapes(&d->vert, x[j], sn, NULL)) continue;
+        if (Fz[j] != 0.0) bb_modal_forcing_add(&d->vert, Fz[j], sn, fz);
+        if (Fy[j] != 0.0) bb_modal_forcing_add(&d->lat, Fy[j], sn, fy);
+    }
 }
 
 static void log_span_events(fmu_instance *in, double t)
@@ -123,7 +141,7 @@ fmu_status model_do_step(fmu_instance *in, double H)
     memcpy(&vert, &d->vert, sizeof vert);
     memcpy(&lat, &d->lat, sizeof lat);
     double x[N_LOADS], x_end[N_LOADS], Fz[N_LOADS], Fy[N_LOADS], Fz_end[N_LOADS], Fy_end[N_LOADS];
-    double f0[BB_MAX_MODES], f1[BB_MAX_MODES];
+    double f0z[BB_MAX_MODES], f1z[BB_MAX_MODES], f0y[BB_MAX_MODES], f1y[BB_MAX_MODES];
     if (fabs(H - vert.H) > 1e-15 * H) { /* exact coefficients for this step length */
         bb_set_step(&vert, H);
         bb_set_step(&lat, H);
@@ -137,12 +155,10 @@ fmu_status model_do_step(fmu_instance *in, double H)
         Fz_end[k] = dz != 0.0 ? Fz[k] + dz * H : Fz[k];
         Fy_end[k] = dy != 0.0 ? Fy[k] + dy * H : Fy[k];
     }
-    bb_modal_forcing(&vert, N_LOADS, x, Fz, f0);
-    bb_modal_forcing(&vert, N_LOADS, x_end, Fz_end, f1);
-    bb_step(&vert, f0, f1);
-    bb_modal_forcing(&lat, N_LOADS, x, Fy, f0);
-    bb_modal_forcing(&lat, N_LOADS, x_end, Fy_end, f1);
-    bb_step(&lat, f0, f1);
+    modal_forcing_both(d, x, Fz, Fy, f0z, f0y);
+    modal_forcing_both(d, x_end, Fz_end, Fy_end, f1z, f1y);
+    bb_step(&vert, f0z, f1z);
+    bb_step(&lat, f0y, f1y);
     if (!bb_bounded(&vert, d->v) || !bb_bounded(&lat, d->v)) {
         fmu_log(in, FMU_DISCARD, FMU_LOG_ERROR,
                 "fmi2DoStep: the modal state became non-finite at t = %.9g s (H = %g s); state kept at the last "
@@ -222,5 +238,6 @@ int model_state_valid(const ModelData *d)
     for (int k = 0; k < 2; k++)
         if (b[k]->n < 1 || b[k]->n > BB_MAX_MODES || !(b[k]->L > 0.0) || !(b[k]->m > 0.0) || !(b[k]->H >= 0.0))
             return 0;
-    return d->vert.n == d->lat.n;
+    /* the same L and n: the step and the outputs use one set of mode shapes for both beams */
+    return d->vert.n == d->lat.n && d->vert.L == d->lat.L;
 }
