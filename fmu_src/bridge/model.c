@@ -134,17 +134,28 @@ void model_inputs_changed(fmu_instance *in)
 fmu_status model_do_step(fmu_instance *in, double H)
 {
     ModelData *d = &in->s.d;
-    /* the step is taken on copies of the beams and committed only if the new state (hence every
-     * output) is finite: on a discard nothing changes (memcpy: padding bytes too, so that equal
-     * states serialize to equal bytes) */
-    bb_beam vert, lat;
-    memcpy(&vert, &d->vert, sizeof vert);
-    memcpy(&lat, &d->lat, sizeof lat);
+    /* the step is taken in place and undone unless the new state (hence every output) is finite:
+     * on a discard nothing changes. A step changes the modal state (q, q', q'') and, for a new H,
+     * the transition coefficients: the former is saved every step, the whole beams (memcpy:
+     * padding bytes too, so that equal states serialize to equal bytes) only for a new H, which
+     * keeps the 2 x 5 kB copies of every beam out of the steady state. */
+    bb_beam *vert = &d->vert, *lat = &d->lat;
+    bb_beam vert_old, lat_old;
+    double modal_old[6][BB_MAX_MODES];
+    const size_t nb = (size_t)vert->n * sizeof(double);
+    const int new_step = fabs(H - vert->H) > 1e-15 * H;
+    if (new_step) {
+        memcpy(&vert_old, vert, sizeof vert_old);
+        memcpy(&lat_old, lat, sizeof lat_old);
+    } else {
+        memcpy(modal_old[0], vert->q, nb); memcpy(modal_old[1], vert->qd, nb); memcpy(modal_old[2], vert->qdd, nb);
+        memcpy(modal_old[3], lat->q, nb); memcpy(modal_old[4], lat->qd, nb); memcpy(modal_old[5], lat->qdd, nb);
+    }
     double x[N_LOADS], x_end[N_LOADS], Fz[N_LOADS], Fy[N_LOADS], Fz_end[N_LOADS], Fy_end[N_LOADS];
     double f0z[BB_MAX_MODES], f1z[BB_MAX_MODES], f0y[BB_MAX_MODES], f1y[BB_MAX_MODES];
-    if (fabs(H - vert.H) > 1e-15 * H) { /* exact coefficients for this step length */
-        bb_set_step(&vert, H);
-        bb_set_step(&lat, H);
+    if (new_step) { /* exact coefficients for this step length */
+        bb_set_step(vert, H);
+        bb_set_step(lat, H);
     }
     read_loads(in->s.val, x, Fz, Fy);
     /* loads move on at v; forces held, or with input derivatives linear to F + F' H (the beam
@@ -157,16 +168,21 @@ fmu_status model_do_step(fmu_instance *in, double H)
     }
     modal_forcing_both(d, x, Fz, Fy, f0z, f0y);
     modal_forcing_both(d, x_end, Fz_end, Fy_end, f1z, f1y);
-    bb_step(&vert, f0z, f1z);
-    bb_step(&lat, f0y, f1y);
-    if (!bb_bounded(&vert, d->v) || !bb_bounded(&lat, d->v)) {
+    bb_step(vert, f0z, f1z);
+    bb_step(lat, f0y, f1y);
+    if (!bb_bounded(vert, d->v) || !bb_bounded(lat, d->v)) {
+        if (new_step) {
+            memcpy(vert, &vert_old, sizeof vert_old);
+            memcpy(lat, &lat_old, sizeof lat_old);
+        } else {
+            memcpy(vert->q, modal_old[0], nb); memcpy(vert->qd, modal_old[1], nb); memcpy(vert->qdd, modal_old[2], nb);
+            memcpy(lat->q, modal_old[3], nb); memcpy(lat->qd, modal_old[4], nb); memcpy(lat->qdd, modal_old[5], nb);
+        }
         fmu_log(in, FMU_DISCARD, FMU_LOG_ERROR,
                 "fmi2DoStep: the modal state became non-finite at t = %.9g s (H = %g s); state kept at the last "
                 "successful time %.9g s", in->s.time + H, H, in->s.time);
         return FMU_DISCARD;
     }
-    memcpy(&d->vert, &vert, sizeof vert);
-    memcpy(&d->lat, &lat, sizeof lat);
     memcpy(d->x_end, x_end, sizeof x_end);
     memcpy(d->Fz_now, Fz_end, sizeof Fz_end);
     memcpy(d->Fy_now, Fy_end, sizeof Fy_end);
