@@ -171,6 +171,20 @@ static double sparse_dot(const rv_sparse_row *s, const double *x)
     return acc;
 }
 
+/* sparse_dot of one row with x and with y in one pass over its non-zeros (each sum in the same
+ * order as sparse_dot's, so the same to the bit); the safety check after every step needs both */
+static void sparse_dot2(const rv_sparse_row *s, const double *x, const double *y, double *sx, double *sy)
+{
+    double ax = 0.0, ay = 0.0;
+    for (int k = 0; k < s->n; k++) {
+        const int c = s->col[k];
+        ax += s->val[k] * x[c];
+        ay += s->val[k] * y[c];
+    }
+    *sx = ax;
+    *sy = ay;
+}
+
 double rv_flange_series(double k0, double k_r, double c_r, double h, double w_n, double f_n, double delta,
                         double *w, double *f)
 {
@@ -225,8 +239,11 @@ static void wheel_loads(const rv_model *m, const rv_params *p, int j, const doub
 {
     const double k1 = p->k_1v, c1 = p->c_1v, Gs = m->G_s;
     const double wa = lever[0], wb = lever[1];
-    const double R1 = k1 * (sparse_dot(&m->Ap_vert[2 * j], q) - rl->z) + c1 * (sparse_dot(&m->Ap_vert[2 * j], qd) - rl->vz);
-    const double R2 = k1 * (sparse_dot(&m->Ap_vert[2 * j + 1], q) - rl->z) + c1 * (sparse_dot(&m->Ap_vert[2 * j + 1], qd) - rl->vz);
+    double s1, sd1, s2, sd2;
+    sparse_dot2(&m->Ap_vert[2 * j], q, qd, &s1, &sd1);
+    sparse_dot2(&m->Ap_vert[2 * j + 1], q, qd, &s2, &sd2);
+    const double R1 = k1 * (s1 - rl->z) + c1 * (sd1 - rl->vz);
+    const double R2 = k1 * (s2 - rl->z) + c1 * (sd2 - rl->vz);
     const double inertia = 0.5 * p->M_w * rl->az;
     P[0] = Gs + wa * R1 + wb * R2 - inertia;
     P[1] = Gs + wb * R1 + wa * R2 - inertia;
