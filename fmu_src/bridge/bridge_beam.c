@@ -113,7 +113,7 @@ static void harmonics(double t, int N, double *sn, double *cn)
 
 int bb_shapes(const bb_beam *b, double x, double *sn, double *cn)
 {
-    if (!(x >= 0.0 && x <= b->L)) return 0; /* off the span: no load, no motion */
+    if (!bb_on_span(b, x)) return 0; /* off the span: no load, no motion */
     harmonics(M_PI * x / b->L, b->n, sn, cn);
     return 1;
 }

@@ -41,6 +41,9 @@ void bb_set_step(bb_beam *b, double H);
  * have the same shapes to the bit: computed once, they serve every function below that takes them. */
 int bb_shapes(const bb_beam *b, double x, double *sn, double *cn);
 
+/* 1 if x (m) is on the span [0, L]: where bb_shapes gives shapes and a load acts. */
+static inline int bb_on_span(const bb_beam *b, double x) { return x >= 0.0 && x <= b->L; }
+
 /* Adds one point load F (N) with the mode shapes sn at its position (bb_shapes) to the modal
  * forcing f; bb_modal_forcing is f = 0 followed by this for each load on the span with F != 0, in
  * order. */

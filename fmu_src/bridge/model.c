@@ -31,10 +31,12 @@ static void update_outputs(fmu_instance *in)
     double *val = in->s.val;
     double sn[BB_MAX_MODES], cn[BB_MAX_MODES];
     for (int k = 0; k < N_LOADS; k++) {
-        double z, vz, az, y, vy;
-        const int on = bb_shapes(&d->vert, d->x_end[k], sn, cn);
-        bb_moving_point_at(&d->vert, on ? sn : NULL, cn, d->v, &z, &vz, &az);
-        bb_moving_point_at(&d->lat, on ? sn : NULL, cn, d->v, &y, &vy, NULL);
+        double z = 0.0, vz = 0.0, az = 0.0, y = 0.0, vy = 0.0; /* off the span: the rail at rest */
+        if (bb_on_span(&d->vert, d->x_end[k])) { /* tested here too: most loads are off the span */
+            bb_shapes(&d->vert, d->x_end[k], sn, cn);
+            bb_moving_point_at(&d->vert, sn, cn, d->v, &z, &vz, &az);
+            bb_moving_point_at(&d->lat, sn, cn, d->v, &y, &vy, NULL);
+        }
         val[VR_load_z(k + 1)] = z;
         val[VR_load_vz(k + 1)] = vz;
         val[VR_load_az(k + 1)] = az;
@@ -56,7 +58,8 @@ static void modal_forcing_both(const ModelData *d, const double *x, const double
     double sn[BB_MAX_MODES];
     for (int k = 0; k < d->vert.n; k++) fz[k] = fy[k] = 0.0;
     for (int j = 0; j < N_LOADS; j++) {
-        if ((Fz[j] == 0.0 && Fy[j] == 0.0) || !bb_shapes(&d->vert, x[j], sn, NULL)) continue;
+        if ((Fz[j] == 0.0 && Fy[j] == 0.0) || !bb_on_span(&d->vert, x[j])) continue;
+        bb_shapes(&d->vert, x[j], sn, NULL);
         if (Fz[j] != 0.0) bb_modal_forcing_add(&d->vert, Fz[j], sn, fz);
         if (Fy[j] != 0.0) bb_modal_forcing_add(&d->lat, Fy[j], sn, fy);
     }

@@ -234,7 +234,7 @@ static void flange_forces(const rv_model *m, const rv_params *p, const rv_rail_l
 
 /* Wheel loads P_1, P_2 of wheelset j, eq. (16) with its lever rule, less half the inertia of the
  * wheelset riding on the rail (its centre is midway between its wheels). */
-static void wheel_loads(const rv_model *m, const rv_params *p, int j, const double q[N], const double qd[N],
+static inline void wheel_loads(const rv_model *m, const rv_params *p, int j, const double q[N], const double qd[N],
                         const rv_rail *rl, const double lever[2], double P[2])
 {
     const double k1 = p->k_1v, c1 = p->c_1v, Gs = m->G_s;
