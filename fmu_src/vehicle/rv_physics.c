@@ -216,7 +216,7 @@ double rv_flange_series(double k0, double k_r, double c_r, double h, double w_n,
 
 /* Flange forces P_h1, P_h2 >= 0 of eq. (9) at the relative position u, rigid or compliant rail;
  * the outward rail deflections go to w[2]. */
-static void flange_forces(const rv_model *m, const rv_params *p, const rv_rail_lat *lat, double h, double u,
+static inline void flange_forces(const rv_model *m, const rv_params *p, const rv_rail_lat *lat, double h, double u,
                           double Ph[2], double w[2])
 {
     const double d = p->d, k0 = m->k0;
