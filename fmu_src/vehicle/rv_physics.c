@@ -173,9 +173,18 @@ static double sparse_dot(const rv_sparse_row *s, const double *x)
 
 /* sparse_dot of one row with x and with y in one pass over its non-zeros (each sum in the same
  * order as sparse_dot's, so the same to the bit); the safety check after every step needs both */
-static void sparse_dot2(const rv_sparse_row *s, const double *x, const double *y, double *sx, double *sy)
+static inline void sparse_dot2(const rv_sparse_row *s, const double *x, const double *y, double *sx, double *sy)
 {
     double ax = 0.0, ay = 0.0;
+    if (s->n == 3) { /* the rows of eq. (16) with e, c != 0: truck bounce, roll, pitch; the loop unrolled */
+        const int c0 = s->col[0], c1 = s->col[1], c2 = s->col[2];
+        const double v0 = s->val[0], v1 = s->val[1], v2 = s->val[2];
+        ax = ((ax + v0 * x[c0]) + v1 * x[c1]) + v2 * x[c2];
+        ay = ((ay + v0 * y[c0]) + v1 * y[c1]) + v2 * y[c2];
+        *sx = ax;
+        *sy = ay;
+        return;
+    }
     for (int k = 0; k < s->n; k++) {
         const int c = s->col[k];
         ax += s->val[k] * x[c];
