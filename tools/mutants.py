@@ -112,8 +112,8 @@ MUTANTS = [
            ["tests/test_fmi3.py::test_outputs_are_bit_identical_to_fmi2_through_fmpy_fmu3slave"]),
     # ---- bridge ----
     mutant("bridge-forcing-from-the-far-end", "bridge", "the modal forcing shape sin(n pi (L - x) / L): even modes flip",
-           [("fmu_src/bridge/bridge_beam.c", "harmonics(M_PI * x[j] / b->L, b->n, sn, NULL);",
-             "harmonics(M_PI * (b->L - x[j]) / b->L, b->n, sn, NULL);")],
+           [("fmu_src/bridge/model.c", "bb_shapes(&d->vert, x[j], sn, NULL);",
+             "bb_shapes(&d->vert, d->vert.L - x[j], sn, NULL);")],
            ["tests/test_bridge.py::test_crawling_load_follows_the_static_deflection_under_it"]),
     mutant("bridge-rate-sign", "bridge", "the rail rate under a load w_t - v w_x",
            [("fmu_src/bridge/bridge_beam.c", "*wdot += b->qd[k] * sn[k] + v * b->q[k] * kn * cn[k];",
