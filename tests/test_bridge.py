@@ -19,6 +19,7 @@ from railfmu.analyses.metrics import dominant_frequency
 from railfmu.cosim import cosimulate
 from fmu_stepper import SteppedFMU
 from railfmu.core.fmu import REPO, fmu_path
+import fmi2_ctypes as F
 
 L, EI, M = 25.0, 3.1e10, 15000.0     # the defaults of the FMU (checked below)
 
@@ -235,6 +236,29 @@ def test_fmu_state_restore_repeats_the_run(bridge_fmu):
     again = [step(200 + k) for k in range(100)]
     beam.close()
     assert np.array_equal(first, again)
+
+
+@pytest.mark.parametrize("n_before", [0, 5])
+def test_a_discarded_step_leaves_every_byte_of_the_state(bridge_fmu, n_before):
+    """The beams step in place and a step whose modal state is not finite is undone: as the first
+    step (new transition coefficients: the whole beams restored) and after steps of the same H
+    (only the modal state restored), the discarded step leaves the serialized state as it was."""
+    s = F.FMU(bridge_fmu).instantiate()
+    assert s.init({"m": 1e-290}) == F.OK                  # a huge forcing per newton
+    t, H = 0.0, 1e-3
+    for _ in range(n_before):
+        assert s.set("load[1].x", 12.5) == F.OK and s.set("load[1].Fz", 1.0) == F.OK
+        assert s.do_step(t, H) == F.OK
+        t += H
+    assert s.set("load[1].x", 12.5) == F.OK and s.set("load[1].Fz", 1e30) == F.OK
+    outputs = s.all_reals()
+    _, before = s.serialize(s.get_state()[1])
+    assert s.do_step(t, H) == F.DISCARD
+    _, after = s.serialize(s.get_state()[1])
+    skip = F.SER_HEADER + 8                               # the mode (and its padding) differ
+    assert after[skip:-8] == before[skip:-8]
+    assert np.array_equal(s.all_reals(), outputs)
+    s.free()
 
 
 @pytest.mark.parametrize("name, value, message", [

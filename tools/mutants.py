@@ -119,6 +119,12 @@ MUTANTS = [
            [("fmu_src/bridge/bridge_beam.c", "*wdot += b->qd[k] * sn[k] + v * b->q[k] * kn * cn[k];",
              "*wdot += b->qd[k] * sn[k] - v * b->q[k] * kn * cn[k];")],
            ["tests/test_bridge.py::test_crawling_load_follows_the_static_deflection_under_it"]),
+    mutant("bridge-discard-keeps-the-vertical-step", "bridge",
+           "a discarded step at an unchanged H leaves the vertical beam's new modal state in place",
+           [("fmu_src/bridge/model.c",
+             "memcpy(vert->q, modal_old[0], nb); memcpy(vert->qd, modal_old[1], nb); memcpy(vert->qdd, modal_old[2], nb);",
+             "/* not restored */")],
+           ["tests/test_bridge.py::test_a_discarded_step_leaves_every_byte_of_the_state"]),
     # ---- track ----
     mutant("track-omega_c", "track", "the spectra's Omega_c 5 % high",
            [("fmu_src/track/track_irreg.c", "OM_C = 0.8246,", "OM_C = 0.8658,")],
