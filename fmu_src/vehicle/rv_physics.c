@@ -171,6 +171,29 @@ static double sparse_dot(const rv_sparse_row *s, const double *x)
     return acc;
 }
 
+/* sparse_dot of one row with x and with y in one pass over its non-zeros (each sum in the same
+ * order as sparse_dot's, so the same to the bit); the safety check after every step needs both */
+static inline void sparse_dot2(const rv_sparse_row *s, const double *x, const double *y, double *sx, double *sy)
+{
+    double ax = 0.0, ay = 0.0;
+    if (s->n == 3) { /* the rows of eq. (16) with e, c != 0: truck bounce, roll, pitch; the loop unrolled */
+        const int c0 = s->col[0], c1 = s->col[1], c2 = s->col[2];
+        const double v0 = s->val[0], v1 = s->val[1], v2 = s->val[2];
+        ax = ((ax + v0 * x[c0]) + v1 * x[c1]) + v2 * x[c2];
+        ay = ((ay + v0 * y[c0]) + v1 * y[c1]) + v2 * y[c2];
+        *sx = ax;
+        *sy = ay;
+        return;
+    }
+    for (int k = 0; k < s->n; k++) {
+        const int c = s->col[k];
+        ax += s->val[k] * x[c];
+        ay += s->val[k] * y[c];
+    }
+    *sx = ax;
+    *sy = ay;
+}
+
 double rv_flange_series(double k0, double k_r, double c_r, double h, double w_n, double f_n, double delta,
                         double *w, double *f)
 {
@@ -202,7 +225,7 @@ double rv_flange_series(double k0, double k_r, double c_r, double h, double w_n,
 
 /* Flange forces P_h1, P_h2 >= 0 of eq. (9) at the relative position u, rigid or compliant rail;
  * the outward rail deflections go to w[2]. */
-static void flange_forces(const rv_model *m, const rv_params *p, const rv_rail_lat *lat, double h, double u,
+static inline void flange_forces(const rv_model *m, const rv_params *p, const rv_rail_lat *lat, double h, double u,
                           double Ph[2], double w[2])
 {
     const double d = p->d, k0 = m->k0;
@@ -220,13 +243,16 @@ static void flange_forces(const rv_model *m, const rv_params *p, const rv_rail_l
 
 /* Wheel loads P_1, P_2 of wheelset j, eq. (16) with its lever rule, less half the inertia of the
  * wheelset riding on the rail (its centre is midway between its wheels). */
-static void wheel_loads(const rv_model *m, const rv_params *p, int j, const double q[N], const double qd[N],
+static inline void wheel_loads(const rv_model *m, const rv_params *p, int j, const double q[N], const double qd[N],
                         const rv_rail *rl, const double lever[2], double P[2])
 {
     const double k1 = p->k_1v, c1 = p->c_1v, Gs = m->G_s;
     const double wa = lever[0], wb = lever[1];
-    const double R1 = k1 * (sparse_dot(&m->Ap_vert[2 * j], q) - rl->z) + c1 * (sparse_dot(&m->Ap_vert[2 * j], qd) - rl->vz);
-    const double R2 = k1 * (sparse_dot(&m->Ap_vert[2 * j + 1], q) - rl->z) + c1 * (sparse_dot(&m->Ap_vert[2 * j + 1], qd) - rl->vz);
+    double s1, sd1, s2, sd2;
+    sparse_dot2(&m->Ap_vert[2 * j], q, qd, &s1, &sd1);
+    sparse_dot2(&m->Ap_vert[2 * j + 1], q, qd, &s2, &sd2);
+    const double R1 = k1 * (s1 - rl->z) + c1 * (sd1 - rl->vz);
+    const double R2 = k1 * (s2 - rl->z) + c1 * (sd2 - rl->vz);
     const double inertia = 0.5 * p->M_w * rl->az;
     P[0] = Gs + wa * R1 + wb * R2 - inertia;
     P[1] = Gs + wb * R1 + wa * R2 - inertia;
