@@ -257,17 +257,18 @@ mutate: fmus driver
 # ---- FMI conformance tooling (README.md, "FMI conformance"): C test driver, sanitizers, fuzzing, valgrind ----
 .PHONY: driver test-sanitize deps-fuzz fuzz deps-valgrind valgrind
 DRIVER_SRC  := tests/c/fmi_driver.c
+DRIVER_HDR  := tests/c/driver_lib.h
 DRIVER_LIBS := -ldl -lpthread -lm
 # the normal driver counts allocations (noalloc); the valgrind one must not interpose malloc
-$(BUILD)/tests/fmi_driver: $(DRIVER_SRC) | $(DEPS_STAMP)
+$(BUILD)/tests/fmi_driver: $(DRIVER_SRC) $(DRIVER_HDR) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CWARN) $(OPT) $(FPCONTRACT) -DDRIVER_COUNT_ALLOC -I$(FMI_HEADERS) -o $@ $< $(DRIVER_LIBS)
-$(BUILD)/tests/fmi_driver_vg: $(DRIVER_SRC) | $(DEPS_STAMP)
+$(BUILD)/tests/fmi_driver_vg: $(DRIVER_SRC) $(DRIVER_HDR) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CWARN) -O1 -g $(FPCONTRACT) -I$(FMI_HEADERS) -o $@ $< $(DRIVER_LIBS)
 # the FMI 3.0 driver (trace and resume only), for the cross-platform check of the FMI 3.0 DLLs
 DRIVER3_SRC := tests/c/fmi3_driver.c
-$(BUILD)/tests/fmi3_driver: $(DRIVER3_SRC) | $(DEPS_STAMP)
+$(BUILD)/tests/fmi3_driver: $(DRIVER3_SRC) $(DRIVER_HDR) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CWARN) $(OPT) $(FPCONTRACT) -I$(FMI_HEADERS) -o $@ $< -ldl -lm
 driver: $(BUILD)/tests/fmi_driver $(BUILD)/tests/fmi3_driver
@@ -281,10 +282,10 @@ export WINEDEBUG := -all
 deps-win64:
 	@command -v $(WIN_CC) >/dev/null 2>&1 && command -v $(WINE) >/dev/null 2>&1 || { apt-get update -qq && \
 	  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends gcc-mingw-w64-x86-64 wine64 wine; }
-$(BUILD)/tests/fmi_driver.exe: $(DRIVER_SRC) | $(DEPS_STAMP)
+$(BUILD)/tests/fmi_driver.exe: $(DRIVER_SRC) $(DRIVER_HDR) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(WIN_CC) $(CWARN) $(OPT) $(FPCONTRACT) -I$(FMI_HEADERS) -static-libgcc -o $@ $<
-$(BUILD)/tests/fmi3_driver.exe: $(DRIVER3_SRC) | $(DEPS_STAMP)
+$(BUILD)/tests/fmi3_driver.exe: $(DRIVER3_SRC) $(DRIVER_HDR) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(WIN_CC) $(CWARN) $(OPT) $(FPCONTRACT) -I$(FMI_HEADERS) -static-libgcc -o $@ $<
 $(WINEPREFIX_DIR)/.ready:
@@ -303,7 +304,7 @@ $(eval $(call FLAGS_template,$(SAN),$$(SAN_CFLAGS)))
 $(foreach f,$(FMUS),$(eval $(call FMU_template,$(f),$(SAN),$$(SAN_CFLAGS))))
 $(eval $(call KERNEL_template,$(SAN)))
 $(foreach f,$(FMUS),$(eval $(call FMU3_template,$(f),$(SAN),$$(SAN_CFLAGS))))
-$(SAN)/tests/fmi_driver: $(DRIVER_SRC) | $(DEPS_STAMP)
+$(SAN)/tests/fmi_driver: $(DRIVER_SRC) $(DRIVER_HDR) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CWARN) $(SAN_CFLAGS) $(FPCONTRACT) -I$(FMI_HEADERS) -o $@ $< $(DRIVER_LIBS)
 $(eval $(call COSIM_template,$(SAN),$$(SAN_CFLAGS)))
@@ -330,7 +331,7 @@ $(FUZZ_STAMP):
 	@rm -f $(BUILD)/.fuzz-probe
 	@touch $@
 define FUZZ_template
-$(BUILD)/fuzz/$(1)/fuzz_fmi: tests/c/fuzz_fmi.c $$($(1)_SRC) $$($(1)_HDR) $(COMMON_SRC) $(COMMON_HDR) $(BUILD)/gen/$(1)/model_vars.h \
+$(BUILD)/fuzz/$(1)/fuzz_fmi: tests/c/fuzz_fmi.c tests/c/fuzz_bytes.h $$($(1)_SRC) $$($(1)_HDR) $(COMMON_SRC) $(COMMON_HDR) $(BUILD)/gen/$(1)/model_vars.h \
     $$(call $(1)_GEN,$(BUILD)) | $(FUZZ_STAMP)
 	@mkdir -p $$(@D)
 	$$(FUZZ_CC) $$(CWARN) $$(FUZZ_CFLAGS) $$(FPCONTRACT) -I$(BUILD)/gen/$(1) -I$$($(1)_DIR) -Ifmu_src/common -I$$(FMI_HEADERS) \
@@ -340,12 +341,12 @@ $(foreach f,$(FMUS),$(eval $(call FUZZ_template,$(f))))
 # the FMI 3.0 layer: tests/c/fuzz_fmi3.c, one target per FMU (FUZZ3_CC, FUZZ3_CFLAGS: the fixed
 # programs of its main() with gcc, for valgrind)
 define FUZZ3_template
-$(BUILD)/fuzz/fmi3-$(1)/fuzz_fmi: tests/c/fuzz_fmi3.c $$($(1)_SRC) $$($(1)_HDR) $(FMI3_SRC) $(COMMON_HDR) $(BUILD)/gen/$(1)/model_vars.h \
+$(BUILD)/fuzz/fmi3-$(1)/fuzz_fmi: tests/c/fuzz_fmi3.c tests/c/fuzz_bytes.h $$($(1)_SRC) $$($(1)_HDR) $(FMI3_SRC) $(COMMON_HDR) $(BUILD)/gen/$(1)/model_vars.h \
     $(BUILD)/fmi3/gen/$(1)/model_vars3.h $$(call $(1)_GEN,$(BUILD)) | $(FUZZ_STAMP)
 	@mkdir -p $$(@D)
 	$$(FUZZ_CC) $$(CWARN) $$(FUZZ_CFLAGS) $$(FPCONTRACT) -I$(BUILD)/fmi3/gen/$(1) -I$(BUILD)/gen/$(1) -I$$($(1)_DIR) -Ifmu_src/common \
 	    -I$$(FMI_HEADERS) -o $$@ tests/c/fuzz_fmi3.c $(FMI3_SRC) $$($(1)_SRC) -lm
-$(BUILD)/tests/fmi3-$(1)-check: tests/c/fuzz_fmi3.c $$($(1)_SRC) $$($(1)_HDR) $(FMI3_SRC) $(COMMON_HDR) $(BUILD)/gen/$(1)/model_vars.h \
+$(BUILD)/tests/fmi3-$(1)-check: tests/c/fuzz_fmi3.c tests/c/fuzz_bytes.h $$($(1)_SRC) $$($(1)_HDR) $(FMI3_SRC) $(COMMON_HDR) $(BUILD)/gen/$(1)/model_vars.h \
     $(BUILD)/fmi3/gen/$(1)/model_vars3.h $$(call $(1)_GEN,$(BUILD)) | $(DEPS_STAMP)
 	@mkdir -p $$(@D)
 	$$(CC) $$(CWARN) -O1 -g $$(FPCONTRACT) -DFUZZ3_MAIN -I$(BUILD)/fmi3/gen/$(1) -I$(BUILD)/gen/$(1) -I$$($(1)_DIR) \

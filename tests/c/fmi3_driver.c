@@ -39,46 +39,9 @@
 
 #include "fmi3FunctionTypes.h"
 
-#define CHECK(cond, ...)                                                             \
-    do {                                                                             \
-        if (!(cond)) {                                                               \
-            fprintf(stderr, "%s:%d: check failed: %s: ", __FILE__, __LINE__, #cond); \
-            fprintf(stderr, __VA_ARGS__);                                            \
-            fprintf(stderr, "\n");                                                   \
-            exit(1);                                                                 \
-        }                                                                            \
-    } while (0)
+#include "driver_lib.h"
 
 /* ------------------------------------------------------------------------ the FMU's API ---- */
-typedef void (*any_fn)(void);
-#if defined(DRIVER_LINKED)
-typedef void *lib_handle; /* nothing to load */
-static void lib_close(lib_handle lib) { (void)lib; }
-#elif defined(_WIN32)
-typedef HMODULE lib_handle;
-static lib_handle lib_open(const char *path) { return LoadLibraryA(path); }
-static any_fn lib_symbol(lib_handle lib, const char *name)
-{
-    FARPROC f = GetProcAddress(lib, name);
-    any_fn g;
-    memcpy(&g, &f, sizeof g);
-    return g;
-}
-static void lib_close(lib_handle lib) { FreeLibrary(lib); }
-static const char *lib_error(void) { return "LoadLibrary failed"; }
-#else
-typedef void *lib_handle;
-static lib_handle lib_open(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
-static any_fn lib_symbol(lib_handle lib, const char *name)
-{
-    void *sym = dlsym(lib, name); /* POSIX guarantees the copy into a function pointer works */
-    any_fn g;
-    memcpy(&g, &sym, sizeof g);
-    return g;
-}
-static void lib_close(lib_handle lib) { dlclose(lib); }
-static const char *lib_error(void) { return dlerror(); }
-#endif
 
 /* the functions the driver calls, X(a, name) for fmi3<name> */
 #define API_FUNCTIONS(X, a)                                                                                 \

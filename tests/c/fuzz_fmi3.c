@@ -29,39 +29,8 @@
 #define N_SLOTS 3
 #define SER_HEADER_BYTES 24 /* magic, version, layout id, payload size (fmu_core.c) */
 
-#define REQUIRE(cond)                                                                         \
-    do {                                                                                      \
-        if (!(cond)) {                                                                        \
-            fprintf(stderr, "fuzz_fmi3: promise broken at line %d: %s\n", __LINE__, #cond);   \
-            abort();                                                                          \
-        }                                                                                     \
-    } while (0)
-
-typedef struct {
-    const uint8_t *p;
-    size_t n;
-} bytes_in;
-
-static uint8_t u8(bytes_in *b)
-{
-    if (!b->n) return 0;
-    b->n--;
-    return *b->p++;
-}
-static uint32_t u32(bytes_in *b)
-{
-    uint32_t x = 0;
-    for (int k = 0; k < 4; k++) x = (x << 8) | u8(b);
-    return x;
-}
-static double raw_double(bytes_in *b)
-{
-    uint64_t x = 0;
-    double d;
-    for (int k = 0; k < 8; k++) x = (x << 8) | u8(b);
-    memcpy(&d, &x, sizeof d);
-    return d;
-}
+#define FUZZ_NAME "fuzz_fmi3"
+#include "fuzz_bytes.h"
 
 typedef struct {
     fmi3Instance c;
