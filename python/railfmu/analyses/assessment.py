@@ -120,18 +120,6 @@ def yq_maxima(veh: np.ndarray, v: float, start: float) -> tuple[float, float]:
     return yq, (yq_mean if math.isfinite(yq_mean) else float("nan"))
 
 
-def sliding_mean(t: np.ndarray, x: np.ndarray, window: float) -> np.ndarray:
-    """Mean of x over the trailing `window` s (uniform sampling), same length as x."""
-    dt = float(np.median(np.diff(t)))
-    n = max(1, int(round(window / dt)))
-    c = np.cumsum(np.concatenate([[0.0], x]))
-    out = np.empty_like(x, dtype=float)
-    k = np.arange(1, len(x) + 1)
-    lo = np.maximum(0, k - n)
-    out[:] = (c[k] - c[lo]) / (k - lo)
-    return out
-
-
 def sperling_weight(f: np.ndarray, direction: str) -> np.ndarray:
     """Sperling frequency weighting B(f) of docs/references.md: lateral B_h = 0.737 sqrt[(1.911 f^2 +
     (0.25 f^2)^2) / ((1 - 0.277 f^2)^2 + (1.563 f - 0.0368 f^3)^2)], vertical B_v = B_h / 1.25

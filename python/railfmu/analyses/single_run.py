@@ -14,9 +14,9 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..core.fmu import WHEELSETS, all_outputs, resolve, unit_of, variable_map
-from ..core.results import CSV_FORMAT
-from ..core.stream import iter_blocks
+from ..core.stream import iter_blocks, written_blocks
 from ..core.validation import positive_int, whole_steps
+from .assessment import y_over_q
 from .metrics import summarize
 
 #: the outputs a run's figure needs (the paper's Figs. 10-21: q1, q2, q19, q23)
@@ -39,21 +39,21 @@ class StreamedRun:
     safety_record: np.ndarray | None = None
 
 
-def _extreme_rows(block: np.ndarray, col: Mapping[str, int]) -> list[int]:
-    """The rows of a block (time in column 0, outputs at `col`) where some wheel's Q is lowest,
+def _extreme_rows(block: np.ndarray, names: Sequence[str]) -> list[int]:
+    """The rows of a block (time in column 0, then the outputs `names`) where some wheel's Q is lowest,
     its Y/Q (with Q > 0) or flange force P_h highest, and the last row: assessment.wheel_safety of
     these rows of every block gives what it gives for the whole run, without keeping the run."""
     rows = {len(block) - 1}
+    rec = _structured(block, names)
     for j in WHEELSETS:
-        for i in (1, 2):
-            w = f"wheelset[{j}]"
-            Q, Ph, Fy = (block[:, col[f"{w}.{n}{i}"]] for n in ("P_", "P_h", "F_y"))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            yq = y_over_q(rec, j)
+        for i, r in enumerate(yq, start=1):
+            Q = rec[f"wheelset[{j}].P_{i}"]
             rows.add(int(np.argmin(Q)))
-            rows.add(int(np.argmax(Ph)))
+            rows.add(int(np.argmax(rec[f"wheelset[{j}].P_h{i}"])))
             loaded = Q > 0
             if np.any(loaded):
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    r = (Ph + Fy if i == 1 else Ph - Fy) / Q   # as assessment.y_over_q
                 rows.add(int(np.argmax(np.where(loaded, r, -np.inf))))
     return sorted(rows)
 
@@ -111,34 +111,30 @@ def run_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float = 60.
     hist: list[np.ndarray] = []
     max_q1, flange, written = 0.0, False, 0
     units = write_units(path, names, described)
-    row = ",".join([CSV_FORMAT] * (1 + len(names))) + "\n"
     bar = None
     if progress:
         from tqdm import tqdm        # optional display, imported only when a bar is shown
         bar = tqdm(total=float(duration), unit="s sim", leave=False,
                    bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} s [{elapsed}<{remaining}]")
     try:
-        with open(path, "w") as f:
-            f.write(",".join(["time"] + names) + "\n")
-            for block in iter_blocks(speed_kmh, duration, output_interval, start_values, names, fmu_path,
-                                     block_rows=block_rows, fmi_version=fmi_version):
-                f.write("".join(row % tuple(r) for r in block.tolist()))
-                f.flush()
-                first = (-written) % stride
-                hist.append(block[first::stride, hist_cols])
-                written += len(block)
-                max_q1 = max(max_q1, float(np.max(np.abs(block[:, col["q[1]"]]))))
-                flange = flange or bool(flange_cols and np.any(block[:, flange_cols] > 0))
-                if keeps_safety:
-                    extremes.append(block[[0] if not extremes else []])   # the run's first row
-                    extremes.append(block[_extreme_rows(block, col)])
-                tail.append(block)
-                t_end = block[-1, 0]
-                while len(tail) > 1 and tail[1][0, 0] <= t_end - window:
-                    tail.pop(0)         # the blocks wholly before the last `window` s
-                if bar is not None:
-                    bar.n = float(t_end)
-                    bar.refresh()
+        blocks = iter_blocks(speed_kmh, duration, output_interval, start_values, names, fmu_path,
+                             block_rows=block_rows, fmi_version=fmi_version)
+        for block in written_blocks(path, names, blocks):
+            first = (-written) % stride
+            hist.append(block[first::stride, hist_cols])
+            written += len(block)
+            max_q1 = max(max_q1, float(np.max(np.abs(block[:, col["q[1]"]]))))
+            flange = flange or bool(flange_cols and np.any(block[:, flange_cols] > 0))
+            if keeps_safety:
+                extremes.append(block[[0] if not extremes else []])   # the run's first row
+                extremes.append(block[_extreme_rows(block, names)])
+            tail.append(block)
+            t_end = block[-1, 0]
+            while len(tail) > 1 and tail[1][0, 0] <= t_end - window:
+                tail.pop(0)         # the blocks wholly before the last `window` s
+            if bar is not None:
+                bar.n = float(t_end)
+                bar.refresh()
     finally:
         if bar is not None:
             bar.close()

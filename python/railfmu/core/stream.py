@@ -16,7 +16,7 @@ not split at input events.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Iterable, Iterator, Mapping
+from typing import Iterable, Iterator, Mapping, Sequence
 
 import numpy as np
 from fmpy.simulation import Input
@@ -97,11 +97,20 @@ def simulate_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float 
     names = list(outputs) if outputs is not None else default_outputs(resolve(fmu, fmi_version_for(fmu, fmi_version)))
     blocks = iter_blocks(speed_kmh, duration, output_interval, start_values, names, fmu, input, block_rows,
                          fmi_version)
+    for _ in written_blocks(path, names, blocks):
+        pass
+    return path
+
+
+def written_blocks(path: Path | str, names: Sequence[str], blocks: Iterable[np.ndarray]) -> Iterator[np.ndarray]:
+    """Write the CSV file `path`: the header ``time,<names>``, then each block of `blocks` (rows of
+    time and the outputs `names`, SI) as it comes, flushed; yield each block once it is on disk,
+    so that a caller can summarise the run as it goes. On failure the rows written stay."""
     row = ",".join([CSV_FORMAT] * (1 + len(names))) + "\n"
     with open(path, "w") as f:
-        f.write(",".join(["time"] + names) + "\n")
+        f.write(",".join(["time"] + list(names)) + "\n")
         for block in blocks:
             # float formatting dominates writing: one format per row, twice as fast as np.savetxt
             f.write("".join(row % tuple(r) for r in block.tolist()))
             f.flush()
-    return path
+            yield block
