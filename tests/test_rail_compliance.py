@@ -18,7 +18,7 @@ import pytest
 import fmi2_ctypes as F
 from railfmu import simulate
 from railfmu.analyses.assessment import (curve_safety, flange_force_bound, nadal_limit, static_wheel_load,
-                                         wheel_safety, y_over_q)
+                                         wheel_safety, y_over_q, yq_maxima)
 from railfmu.cli import main
 from railfmu.core.errors import FMUNotBuiltError
 from railfmu.core.fmu import fmu_path, start_values
@@ -434,3 +434,18 @@ def test_the_adaptive_step_carries_the_rail_element_through_the_first_impacts():
         assert peak(r, "P_h") == pytest.approx(peak(ref, "P_h"), rel=1e-3)
         assert peak(r, "rail.uy_") == pytest.approx(peak(ref, "rail.uy_"), rel=1e-3)
     assert err[1e-11] < 1e-6 and err[1e-9] > 3 * err[1e-11]
+
+
+def test_the_crossing_and_the_safety_line_take_y_over_q_by_the_same_rule():
+    """Y/Q of a lifted wheel (Q < 0) is no ratio of forces on a rail: the crossings' yq_maxima
+    leaves those samples out as wheel_safety does, so a summary's max_YQ and its safety line agree.
+    Constructed record: Y/Q 0.5 on a loaded wheel, and a lifted wheel with Y / Q = 30 / -0.1."""
+    Ph = np.zeros(200)
+    Ph[50:60] = 34e3                          # Y/Q 0.5 on wheel 1 of wheelset 1
+    Q = np.full(200, 68e3)
+    Q[120:125] = -100.0                        # wheel 2 of wheelset 2 lifts, with a flange force
+    Ph2 = np.zeros(200)
+    Ph2[120:125] = -3e3                       # Y = -3 kN on Q = -0.1 kN: a 'ratio' of 30
+    rec = record(**{"wheelset[1].P_h1": Ph, "wheelset[2].P_2": Q, "wheelset[2].P_h2": Ph2})
+    yq, _ = yq_maxima(rec, 1.0, 0.0)
+    assert yq == pytest.approx(0.5) and wheel_safety([rec])["max_YQ"] == pytest.approx(yq)

@@ -99,8 +99,8 @@ def check_yq_sampling(dt: float, v: float) -> None:
 
 def yq_maxima(veh: np.ndarray, v: float, start: float) -> tuple[float, float]:
     """The largest Y/Q of any wheel of a vehicle record `veh` (every communication step) from time
-    `start` (s) on, and the largest of its 2 m sliding means (YQ_MEAN_LENGTH of track at v m/s)
-    among the windows that end after `start` and lie wholly inside the record (nan if none does).
+    `start` (s) on, over the samples where that wheel is loaded (Q > 0, as wheel_safety), and the
+    largest of its 2 m sliding means (YQ_MEAN_LENGTH of track at v m/s) among the windows that end after `start` and lie wholly inside the record (nan if none does).
     The record must resolve them (check_yq_sampling)."""
     t = veh["time"]
     dt = float(np.median(np.diff(t)))
@@ -109,8 +109,10 @@ def yq_maxima(veh: np.ndarray, v: float, start: float) -> tuple[float, float]:
     n = max(1, int(round(YQ_MEAN_LENGTH / v / dt))) if v > 0 else 0
     yq, yq_mean = -math.inf, -math.inf
     for j in WHEELSETS:
-        for r in y_over_q(veh, j):
-            yq = max(yq, float(np.max(r[m])))
+        for i, r in enumerate(y_over_q(veh, j), start=1):
+            loaded = m & (veh[f"wheelset[{j}].P_{i}"] > 0)     # as wheel_safety: Y/Q of a lifted wheel means nothing
+            if np.any(loaded):
+                yq = max(yq, float(np.max(r[loaded])))
             if n and len(r) >= n:
                 c = np.cumsum(np.concatenate([[0.0], r]))
                 means = (c[n:] - c[:-n]) / n          # window ending at sample k = n-1 .. N-1
