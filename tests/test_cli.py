@@ -559,3 +559,10 @@ def test_a_dwell_shorter_than_the_continuation_window_names_the_option(tmp_path,
         line = _refused(capsys, argv)
         assert ("--dwell" in line or "--up-dwell" in line) and "window" not in line
     assert not (tmp_path / "r").exists()
+
+
+def test_refine_without_a_speed_range_is_refused_before_anything_runs(capsys, tmp_path):
+    """--refine acts on a resonance curve only; with a single --speed it would do nothing."""
+    out = tmp_path / "b"
+    line = _refused(capsys, ["bridge", "--speed", "250", "--refine", "0.5", "--out", str(out)])
+    assert "--refine" in line and not out.exists()
