@@ -36,10 +36,21 @@ static void rail_and_safety(fmu_instance *in, double h, double t)
     rv_wheel_safety(&d->m, &d->p, d->s.q, d->s.qd, d->rail, d->lat, P, Ph);
     const double tau_max = in->s.val[VR_tau_max];
     const double bound = tau_max > 0.0 ? tau_max * d->m.A_f : INFINITY; /* P_h at tau_max */
+    /* the extremes in the order the wheels come (a NaN is passed over, as by min_P's test) */
+    double P_min = INFINITY, Ph_max = -INFINITY;
+    int flagged = 0;
     for (int j = 0; j < RV_NW; j++)
         for (int i = 0; i < 2; i++) {
-            if (P[j][i] < d->min_P) d->min_P = P[j][i];
-            if (Ph[j][i] > d->max_Ph) d->max_Ph = Ph[j][i];
+            if (P[j][i] < P_min) P_min = P[j][i];
+            if (Ph[j][i] > Ph_max) Ph_max = Ph[j][i];
+            flagged |= d->lifted[j][i] | d->overstressed[j][i];
+        }
+    if (P_min < d->min_P) d->min_P = P_min;
+    if (Ph_max > d->max_Ph) d->max_Ph = Ph_max;
+    /* the usual case: no wheel lifted or overstressed, before or now, so no flag changes */
+    if (!flagged && !(P_min < 0.0) && !(Ph_max > bound)) return;
+    for (int j = 0; j < RV_NW; j++)
+        for (int i = 0; i < 2; i++) {
             const int lifted = P[j][i] < 0.0, over = Ph[j][i] > bound;
             if (lifted == d->lifted[j][i] && over == d->overstressed[j][i]) continue;
             if (lifted != d->lifted[j][i]) {
