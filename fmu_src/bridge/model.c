@@ -24,15 +24,18 @@ static void read_loads(const double *val, double *x, double *Fz, double *Fy)
 
 /* Rail motion under each load at x_end (position, rate and vertical acceleration along the moving
  * load), midspan response; from the current modal state. The two beams span the same L with the
- * same modes (model_state_valid), so each position's mode shapes are computed once for both. */
-static void update_outputs(fmu_instance *in)
+ * same modes (model_state_valid), so each position's mode shapes are computed once for both.
+ * on[0..n_on-1]: the loads on the span at x_end, increasing; every other load reads the rail at
+ * rest. */
+static void outputs_listed(fmu_instance *in, const int *on, int n_on)
 {
     ModelData *d = &in->s.d;
     double *val = in->s.val;
     double sn[BB_MAX_MODES], cn[BB_MAX_MODES];
-    for (int k = 0; k < N_LOADS; k++) {
+    for (int k = 0, next = 0; k < N_LOADS; k++) {
         double z = 0.0, vz = 0.0, az = 0.0, y = 0.0, vy = 0.0; /* off the span: the rail at rest */
-        if (bb_on_span(&d->vert, d->x_end[k])) { /* tested here too: most loads are off the span */
+        if (next < n_on && on[next] == k) {
+            next++;
             bb_shapes(&d->vert, d->x_end[k], sn, cn);
             bb_moving_point_at(&d->vert, sn, cn, d->v, &z, &vz, &az);
             bb_moving_point_at(&d->lat, sn, cn, d->v, &y, &vy, NULL);
@@ -43,38 +46,48 @@ static void update_outputs(fmu_instance *in)
         val[VR_load_y(k + 1)] = y;
         val[VR_load_vy(k + 1)] = vy;
     }
-    const int on = bb_shapes(&d->vert, 0.5 * d->vert.L, sn, NULL);
-    bb_point_at(&d->vert, on ? sn : NULL, &val[VR_midspan_z], &val[VR_midspan_az]);
-    bb_point_at(&d->lat, on ? sn : NULL, &val[VR_midspan_y], &val[VR_midspan_ay]);
+    const int mid = bb_shapes(&d->vert, 0.5 * d->vert.L, sn, NULL);
+    bb_point_at(&d->vert, mid ? sn : NULL, &val[VR_midspan_z], &val[VR_midspan_az]);
+    bb_point_at(&d->lat, mid ? sn : NULL, &val[VR_midspan_y], &val[VR_midspan_ay]);
     val[VR_time] = in->s.time;
 }
 
-/* The modal forcing of both beams at the loads' positions x and forces F_z, F_y (bb_modal_forcing
- * of each), with each position's mode shapes computed once for both beams; every f_n sums the
- * same terms in the same order as bb_modal_forcing, so the result is the same to the bit. */
-static void modal_forcing_both(const ModelData *d, const double *x, const double *Fz, const double *Fy, double *fz,
-                               double *fy)
+static void update_outputs(fmu_instance *in)
+{
+    int on[N_LOADS], n_on = 0;
+    for (int k = 0; k < N_LOADS; k++)
+        if (bb_on_span(&in->s.d.vert, in->s.d.x_end[k])) on[n_on++] = k;
+    outputs_listed(in, on, n_on);
+}
+
+/* The modal forcing of both beams by the loads listed in on[0..n_on-1] (increasing; each on the
+ * span with a force), at positions x and forces F_z, F_y, with each position's mode shapes
+ * computed once for both beams; every f_n sums the same terms in the same order as
+ * bb_modal_forcing (which skips the loads off the span or without force), so the result is the
+ * same to the bit. */
+static void modal_forcing_listed(const ModelData *d, const int *on, int n_on, const double *x, const double *Fz,
+                                 const double *Fy, double *fz, double *fy)
 {
     double sn[BB_MAX_MODES];
     for (int k = 0; k < d->vert.n; k++) fz[k] = fy[k] = 0.0;
-    for (int j = 0; j < N_LOADS; j++) {
-        if ((Fz[j] == 0.0 && Fy[j] == 0.0) || !bb_on_span(&d->vert, x[j])) continue;
+    for (int i = 0; i < n_on; i++) {
+        const int j = on[i];
         bb_shapes(&d->vert, x[j], sn, NULL);
         if (Fz[j] != 0.0) bb_modal_forcing_add(&d->vert, Fz[j], sn, fz);
         if (Fy[j] != 0.0) bb_modal_forcing_add(&d->lat, Fy[j], sn, fy);
     }
 }
 
-static void log_span_events(fmu_instance *in, double t)
+/* logEvents when a load enters or leaves the span; on_end[k]: load k on the span at x_end */
+static void log_span_events(fmu_instance *in, double t, const int *on_end)
 {
     ModelData *d = &in->s.d;
     const int events = fmu_log_enabled(in, FMU_LOG_EVENTS);
     for (int k = 0; k < N_LOADS; k++) {
-        const int on = d->x_end[k] >= 0.0 && d->x_end[k] <= d->vert.L;
-        if (events && on != d->on_span[k])
+        if (events && on_end[k] != d->on_span[k])
             fmu_log(in, FMU_OK, FMU_LOG_EVENTS, "t = %.6f s: load %d %s the span (x = %.3f m)", t, k + 1,
-                    on ? "enters" : "leaves", d->x_end[k]);
-        d->on_span[k] = on;
+                    on_end[k] ? "enters" : "leaves", d->x_end[k]);
+        d->on_span[k] = on_end[k];
     }
 }
 
@@ -160,17 +173,28 @@ fmu_status model_do_step(fmu_instance *in, double H)
         bb_set_step(vert, H);
         bb_set_step(lat, H);
     }
-    read_loads(in->s.val, x, Fz, Fy);
     /* loads move on at v; forces held, or with input derivatives linear to F + F' H (the beam
-     * integrates a forcing linear over the step exactly either way) */
-    for (int k = 0; k < N_LOADS; k++) x_end[k] = x[k] + d->v * H;
-    for (int k = 0; k < N_LOADS; k++) { /* F + F' H, unchanged where there is no derivative */
-        const double dz = in->s.input_der[VR_load_Fz(k + 1)], dy = in->s.input_der[VR_load_Fy(k + 1)];
+     * integrates a forcing linear over the step exactly either way). One pass over the loads
+     * lists those that load the span at either end of the step (most are off it). */
+    const double *val = in->s.val, *der = in->s.input_der;
+    int load0[N_LOADS], load1[N_LOADS], on_end[N_LOADS], out[N_LOADS], n0 = 0, n1 = 0, n_out = 0;
+    for (int k = 0; k < N_LOADS; k++) {
+        x[k] = val[VR_load_x(k + 1)];
+        Fz[k] = val[VR_load_Fz(k + 1)];
+        Fy[k] = val[VR_load_Fy(k + 1)];
+        x_end[k] = x[k] + d->v * H;
+        const double dz = der[VR_load_Fz(k + 1)], dy = der[VR_load_Fy(k + 1)]; /* F + F' H where F' != 0 */
         Fz_end[k] = dz != 0.0 ? Fz[k] + dz * H : Fz[k];
         Fy_end[k] = dy != 0.0 ? Fy[k] + dy * H : Fy[k];
+        if ((Fz[k] != 0.0 || Fy[k] != 0.0) && bb_on_span(vert, x[k])) load0[n0++] = k;
+        on_end[k] = bb_on_span(vert, x_end[k]);
+        if (on_end[k]) {
+            out[n_out++] = k;
+            if (Fz_end[k] != 0.0 || Fy_end[k] != 0.0) load1[n1++] = k;
+        }
     }
-    modal_forcing_both(d, x, Fz, Fy, f0z, f0y);
-    modal_forcing_both(d, x_end, Fz_end, Fy_end, f1z, f1y);
+    modal_forcing_listed(d, load0, n0, x, Fz, Fy, f0z, f0y);
+    modal_forcing_listed(d, load1, n1, x_end, Fz_end, Fy_end, f1z, f1y);
     bb_step(vert, f0z, f1z);
     bb_step(lat, f0y, f1y);
     if (!bb_bounded(vert, d->v) || !bb_bounded(lat, d->v)) {
@@ -190,8 +214,8 @@ fmu_status model_do_step(fmu_instance *in, double H)
     memcpy(d->Fz_now, Fz_end, sizeof Fz_end);
     memcpy(d->Fy_now, Fy_end, sizeof Fy_end);
     in->s.time += H;
-    log_span_events(in, in->s.time);
-    update_outputs(in);
+    log_span_events(in, in->s.time, on_end);
+    outputs_listed(in, out, n_out);
     return FMU_OK;
 }
 
