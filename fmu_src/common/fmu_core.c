@@ -194,20 +194,22 @@ static const char *derivative_refusal(fmu_vr vr)
     return model_input_derivative_refusal(vr);
 }
 
-static int any_input(const fmu_vr vr[], size_t nvr)
-{
-    for (size_t k = 0; k < nvr; k++)
-        if (FMU_VARS[vr[k]].causality == FMU_INPUT) return 1;
-    return 0;
-}
-
 fmu_status fmu_set_values(fmu_instance *in, const char *fn, const fmu_vr vr[], size_t nvr, const double *values,
                           fmu_type t)
 {
     if (nvr > 0 && (!vr || !values)) return fmu_fail(in, "%s: NULL array with nvr = %zu", fn, nvr);
     /* validate everything first, so that a refused call changes nothing */
-    int tunable_changed = 0;
+    int tunable_changed = 0, inputs = 0;
     for (size_t k = 0; k < nvr; k++) {
+        /* the usual call, every step: inputs of this type with no range, so only finiteness is
+         * left to check (set_refusal's verdict on them, in fewer tests) */
+        if (vr[k] < N_VARS) {
+            const fmu_var *v = &FMU_VARS[vr[k]];
+            if (v->type == t && v->causality == FMU_INPUT && !v->has_min && !v->has_max && isfinite(values[k])) {
+                inputs = 1;
+                continue;
+            }
+        }
         const char *why = set_refusal(in, vr[k], t, values[k]);
         if (why) {
             if (!fmu_known_vr(vr[k])) return fmu_fail(in, "%s: value reference %u: %s", fn, (unsigned)vr[k], why);
@@ -218,9 +220,10 @@ fmu_status fmu_set_values(fmu_instance *in, const char *fn, const fmu_vr vr[], s
             return fmu_fail(in, "%s: %s = %g refused: %s", fn, v->name, values[k], why);
         }
         if (FMU_VARS[vr[k]].causality == FMU_PARAMETER && in->s.fsm == FMU_ST_STEP_COMPLETE) tunable_changed = 1;
+        if (FMU_VARS[vr[k]].causality == FMU_INPUT) inputs = 1;
     }
     /* outputs that depend on inputs at the same instant follow them at the next get */
-    const int stale = in->s.fsm == FMU_ST_STEP_COMPLETE && any_input(vr, nvr);
+    const int stale = in->s.fsm == FMU_ST_STEP_COMPLETE && inputs;
     if (!tunable_changed) {
         for (size_t k = 0; k < nvr; k++) in->s.val[vr[k]] = values[k];
         in->s.outputs_stale |= stale;
