@@ -158,7 +158,8 @@ def test_bifurcation_draws_the_refinement_apart_from_the_coarse_branch(monkeypat
     up = branch(np.arange(160.0, 301.0, 10.0), 1e-5)
     sw = np.zeros(2, dtype=[("speed_kmh", float), ("max_abs_q1_mm", float), ("motion", "U10")])
     sw["speed_kmh"], sw["max_abs_q1_mm"], sw["motion"] = (160.0, 300.0), (1e-4, 9.0), ("stable", "periodic")
-    report.figure_bifurcation("b.png", sw, down, up, down, 225.0, 0.0091, coarse, np.arange(160.0, 301.0, 10.0))
+    report.figure_bifurcation("b.png", sw, down, up, down_check=down, v_linear=225.0, clearance=0.0091, down_speeds=coarse,
+                              up_speeds=np.arange(160.0, 301.0, 10.0))
     ax = figs[0].axes[0]
     for line in ax.get_lines():
         x = np.asarray(line.get_xdata(), float)

@@ -588,6 +588,10 @@ def cpu_of(fn: Callable[[], object], repeat: int) -> float:
     return best
 
 
+#: the compiled loop's targets at H = 1 ms: CPU ms per simulated second for 1 and 16 vehicles
+LOOP_TARGETS_MS = {1: 5.0, 16: 70.0}
+
+
 def master_loops(repeat: int, sizes=(1, 4, 16)) -> dict:
     section(f"8. the co-simulation master's loops, {SPEED:g} km/h, H = 1 ms, until the last wheelset has left the "
             "bridge: CPU ms per simulated second (the stepping only: a full run less one of its first quarter)")
@@ -653,7 +657,13 @@ def master_loops(repeat: int, sizes=(1, 4, 16)) -> dict:
                   f"{st['compiled_gauss-seidel']:6.1f}, Jacobi {st['compiled_jacobi']:6.1f}; libcosim Jacobi {lc:6.1f}; "
                   f"with setup: compiled GS {row['compiled_gauss-seidel_ms_per_s']:6.1f}; bit-identical "
                   f"{'yes' if row['bit_identical_gauss-seidel'] and row['bit_identical_jacobi'] else 'NO'}")
-    return dict(available=True, H_s=H, runs=out)
+    # the targets for the compiled loop (ms CPU per simulated second, stepping, Gauss-Seidel)
+    targets = {n: ms for n, ms in LOOP_TARGETS_MS.items() if n in out}
+    for n, ms in targets.items():
+        got = out[n]["compiled_gauss-seidel_stepping_ms_per_s"]
+        print(f"  target, {n:2d} vehicle{'s' if n > 1 else ' '}: {ms:g} ms or less; compiled GS {got:.2f} ms "
+              f"({got / ms:.2f} of it: {'met' if got <= ms else 'missed'})")
+    return dict(available=True, H_s=H, runs=out, targets_ms_per_s=targets)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -174,7 +174,7 @@ def split_refinement(branch: np.ndarray, coarse_speeds: Sequence[float]) -> tupl
     return (coarse[np.argsort(coarse["speed_kmh"], kind="stable")], fine[np.argsort(fine["speed_kmh"], kind="stable")])
 
 
-def figure_bifurcation(path: Path, sweep_rows: np.ndarray, down: np.ndarray, up: np.ndarray,
+def figure_bifurcation(path: Path, sweep_rows: np.ndarray, down: np.ndarray, up: np.ndarray, *,
                        down_check: np.ndarray | None, v_linear: float, clearance: float,
                        down_speeds: Sequence[float] | None = None, up_speeds: Sequence[float] | None = None) -> Path:
     """max |q1| (and max over the wheelsets of |u_j|) against speed: sweep and both branches, the
@@ -416,11 +416,11 @@ def _retire_stale_sweep(d: Path, fmu: Path, duration: float, set_names: Sequence
     d.rename(prev)
 
 
-def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[float] = PAPER_SPEEDS,
+def make_report(out: Path | str, *, duration: float = 180.0, speeds_kmh: Sequence[float] = PAPER_SPEEDS,
                 dwell: float = 60.0, up_dwell: float = 120.0, bottom_kmh: float = 60.0, step_kmh: float = 10.0,
                 fine_step_kmh: float = 2.0, workers: int | None = None, scheduler: str | None = None,
                 start_values: Mapping[str, float] | None = None, fmu: Path | str | None = None,
-                progress: bool = True, force: bool = False, *, fmi_version: int | str | None = None) -> Path:
+                progress: bool = True, force: bool = False, fmi_version: int | str | None = None) -> Path:
     """Run every analysis and write DIR/report.md with its figures; returns the report's path.
 
     duration: simulated time per sweep speed (s; the paper: 1-3 minutes). speeds_kmh: the sweep.
@@ -519,8 +519,8 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
 
     # 5. figures
     figs = dict(
-        bifurcation=figure_bifurcation(out / "bifurcation.png", rows, down, up, down_check, lc.speed_kmh, d,
-                                        down_speeds, up_speeds),
+        bifurcation=figure_bifurcation(out / "bifurcation.png", rows, down, up, down_check=down_check, v_linear=lc.speed_kmh,
+                                        clearance=d, down_speeds=down_speeds, up_speeds=up_speeds),
         frequency=figure_frequency(out / "frequency.png", rows, down, up, curve, lc.speed_kmh),
         histories=figure_time_histories(out / "time_histories.png", runs, clearance=d),
         poincare=figure_poincare(out / "poincare.png", runs),

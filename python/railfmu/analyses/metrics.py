@@ -203,7 +203,7 @@ def bandpass_filter(x: np.ndarray, lo: float, hi: float, fs: float, order: int =
     return y
 
 
-def sliding_rms(t: np.ndarray, sumY: np.ndarray, speed: float, f0: float, t_from: float | None = None,
+def sliding_rms(t: np.ndarray, sumY: np.ndarray, speed: float, f0: float, t_from: float | None = None, *,
                 window_m: float = EN_WINDOW_M, step_m: float = EN_STEP_M, band_hz: float = EN_BAND_HZ):
     """Sliding rms of sum Y (N) band-passed to [max(f0 - band, 0.1), f0 + band] Hz (4th-order
     Butterworth, causal, over the whole record: t_from should leave it ~3 / (f0 - band) s to

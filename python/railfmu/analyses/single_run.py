@@ -117,7 +117,7 @@ def run_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float = 60.
         bar = tqdm(total=float(duration), unit="s sim", leave=False,
                    bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} s [{elapsed}<{remaining}]")
     try:
-        blocks = iter_blocks(speed_kmh, duration, output_interval, start_values, names, fmu_path,
+        blocks = iter_blocks(speed_kmh, duration, output_interval, start_values=start_values, outputs=names, fmu=fmu_path,
                              block_rows=block_rows, fmi_version=fmi_version)
         for block in written_blocks(path, names, blocks):
             first = (-written) % stride

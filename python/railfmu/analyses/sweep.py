@@ -277,7 +277,7 @@ class _SignalStop:
                 signal.signal(s, h)
 
 
-def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
+def sweep(speeds_kmh: Sequence[float], out: Path | str, *, duration: float = 60.0,
           sets: Mapping[str, float | Sequence[float]] | None = None, workers: int | None = None,
           scheduler: str | None = None, window: float = 10.0, output_interval: float = 0.01,
           fmu: Path | str | None = None, progress: bool = True, retry_failed: bool = False,
@@ -335,7 +335,7 @@ def sweep(speeds_kmh: Sequence[float], out: Path | str, duration: float = 60.0,
         check_start_values(dict(params), path)   # unknown names and bad values fail here, before any run
     out = Path(out)
     header = columns(set_names, track is not None)
-    meta = settings_meta(duration, output_interval, window, set_names, path, track, H)
+    meta = settings_meta(duration, output_interval, window, set_names, path, track=track, H=H)
     client = _connect(scheduler) if scheduler else None      # refused before any file is written
     try:
         done = prepare_dir(out, meta, header, retry_failed)

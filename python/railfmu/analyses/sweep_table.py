@@ -119,7 +119,7 @@ def fmu_digest(path: Path | str) -> str:
 
 
 def settings_meta(duration: float, output_interval: float, window: float, set_names: Sequence[str],
-                  fmu: Path, track: str | None = None, H: float | None = None) -> dict:
+                  fmu: Path, *, track: str | None = None, H: float | None = None) -> dict:
     """What sweep.json keeps: the settings that change results, and the FMUs' sha256."""
     meta = dict(duration_s=float(duration), output_interval_s=float(output_interval), window_s=float(window),
                 set_names=list(set_names), fmu_sha256=fmu_digest(fmu))

@@ -168,7 +168,7 @@ class Instance(abc.ABC):
         self.time = t + H
 
     def advance(self, t0: float, H: float, k_from: int, k_to: int, rows: "OutputRows | None" = None,
-                first_row: int = 0, before_step: Callable[[float], None] | None = None,
+                first_row: int = 0, *, before_step: Callable[[float], None] | None = None,
                 on_grid: bool = True) -> None:
         """Communication steps k = k_from .. k_to - 1 of the grid t_k = t0 + k H (s), each from
         t_k, of size t_{k+1} - t_k with `on_grid` (it ends on the grid point, as fmpy's

@@ -10,7 +10,7 @@ from .fmu import default_outputs, fmi_version_for, resolve, variable_map
 from .stream import iter_blocks
 
 
-def simulate(speed_kmh: float = 250.0, duration: float = 60.0, output_interval: float = 0.01,
+def simulate(speed_kmh: float = 250.0, duration: float = 60.0, output_interval: float = 0.01, *,
              start_values: Mapping[str, float] | None = None, outputs: Iterable[str] | None = None,
              fmu: Path | str | None = None, progress: bool | None = None,
              input=None, fmi_version: int | str | None = None) -> np.ndarray:
@@ -46,7 +46,7 @@ def simulate(speed_kmh: float = 250.0, duration: float = 60.0, output_interval: 
                    bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} s [{elapsed}<{remaining}]")
     blocks = []
     try:
-        for block in iter_blocks(speed_kmh, duration, output_interval, start_values, names, path, input,
+        for block in iter_blocks(speed_kmh, duration, output_interval, start_values=start_values, outputs=names, fmu=path, input=input,
                                  block_rows=max(1, min(4096, int(round(1.0 / output_interval))))
                                  if isinstance(output_interval, (int, float)) and output_interval > 0 else 1024,
                                  fmi_version=version):

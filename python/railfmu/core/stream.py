@@ -29,7 +29,7 @@ from .units import KMH
 from .validation import positive_int, speed_kmh_value, whole_steps
 
 
-def iter_blocks(speed_kmh: float = 250.0, duration: float = 60.0, output_interval: float = 0.01,
+def iter_blocks(speed_kmh: float = 250.0, duration: float = 60.0, output_interval: float = 0.01, *,
                 start_values: Mapping[str, float] | None = None, outputs: Iterable[str] | None = None,
                 fmu: Path | str | None = None, input: np.ndarray | None = None,
                 block_rows: int = 1024, fmi_version: int | str | None = None) -> Iterator[np.ndarray]:
@@ -82,7 +82,7 @@ def iter_blocks(speed_kmh: float = 250.0, duration: float = 60.0, output_interva
 
 
 def simulate_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float = 60.0,
-                    output_interval: float = 0.01, start_values: Mapping[str, float] | None = None,
+                    output_interval: float = 0.01, *, start_values: Mapping[str, float] | None = None,
                     outputs: Iterable[str] | None = None, fmu: Path | str | None = None,
                     input: np.ndarray | None = None, block_rows: int = 1024,
                     fmi_version: int | str | None = None) -> Path:
@@ -95,8 +95,8 @@ def simulate_to_csv(path: Path | str, speed_kmh: float = 250.0, duration: float 
     Returns the path."""
     path = Path(path)
     names = list(outputs) if outputs is not None else default_outputs(resolve(fmu, fmi_version_for(fmu, fmi_version)))
-    blocks = iter_blocks(speed_kmh, duration, output_interval, start_values, names, fmu, input, block_rows,
-                         fmi_version)
+    blocks = iter_blocks(speed_kmh, duration, output_interval, start_values=start_values, outputs=names, fmu=fmu,
+                         input=input, block_rows=block_rows, fmi_version=fmi_version)
     for _ in written_blocks(path, names, blocks):
         pass
     return path

@@ -106,7 +106,7 @@ class ProfileComponent:
     speed: speed of the wheelsets along the track, m/s (the Track FMU's ``v``)."""
 
     def __init__(self, name: str, s: np.ndarray, alignment: np.ndarray, level: np.ndarray,
-                 cross_level: np.ndarray | None = None, speed: float = 250.0 / KMH, source: str = "profile"):
+                 cross_level: np.ndarray | None = None, *, speed: float = 250.0 / KMH, source: str = "profile"):
         # scipy's submodules load on first use (scipy.signal alone takes most of a second to import)
         from scipy.interpolate import CubicSpline
         s = np.asarray(s, float)

@@ -142,7 +142,7 @@ class Master:
     #: steps per call of the compiled loop (between them Python sees signals such as Ctrl-C)
     COMPILED_CHUNK = 1000
 
-    def __init__(self, components: Sequence, connections: Sequence[Connection], H: float = 1e-3,
+    def __init__(self, components: Sequence, connections: Sequence[Connection], H: float = 1e-3, *,
                  method: str = "gauss-seidel", record: Mapping[str, Sequence[str]] | None = None,
                  strong: StrongCoupling | None = None, loop: str = "auto"):
         positive("H", H, "s")
