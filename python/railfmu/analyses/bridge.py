@@ -5,6 +5,7 @@ km/h where the names say so. Limits and formulas: railfmu.analyses.assessment, d
 from __future__ import annotations
 
 import math
+import os
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -13,13 +14,14 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 
 from ..core.errors import ParameterError
-from ..core.fmu import WHEELSETS
+from ..core.fmu import WHEELSETS, fmu_path
 from ..core.results import CSV_FORMAT
 from ..core.validation import positive
 from ..core.units import KMH
 from ..cosim.trains import BRIDGE_RECORD, VEHICLE_SPACING, CosimResult, cosimulate, start_values_of
 from .assessment import (DECK_LIMIT_BALLASTED, YQ_ACCEPTANCE, bridge_frequencies, deck_acceleration, nadal_limit,
                          resonance_speeds, wheel_safety, yq_maxima)
+from .resume import SettingsMismatch, atomic_write, check_settings, file_digest, remove_tmp_files
 
 #: the vehicle outputs a bridge summary reads (wheel loads and forces)
 WHEEL_RECORD = ([f"wheelset[{j}].{s}" for j in WHEELSETS for s in ("P_1", "P_2", "P_h1", "P_h2", "F_y1", "F_y2")]
@@ -117,7 +119,7 @@ CURVE_DTYPE = [("speed_kmh", float), ("peak_acceleration", float), ("peak_deflec
 def resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], duration: float | None = None, *,
                     bridge: Mapping[str, float] | None = None, track_at=None, flange_angle: float = 70.0,
                     flange_mu: float = 0.36, on_speed=None, csv: Path | str | None = None,
-                    **cosim_kwargs) -> np.ndarray:
+                    done: Mapping[float, Sequence[float]] | None = None, **cosim_kwargs) -> np.ndarray:
     """Peak deck acceleration (m/s^2, low-passed as EN 1991-2 counts it), peak deflection (m)
     and largest Y/Q of a crossing at each speed (km/h) of a train of `n_vehicles`, with the
     wheel-unloading ratio, lowest wheel load (N) and largest flange force (N) of
@@ -125,14 +127,19 @@ def resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], duration: floa
     max_YQ, max_unloading_ratio, min_wheel_load, max_flange_force (CURVE_DTYPE). track_at(speed
     m/s) gives each crossing's track (None: rigid); on_speed(row) is called after each speed; with
     `csv`, each row is also appended to that file as soon as its speed is done (header: the field
-    names, SI), so that a failure or an interruption keeps the speeds finished; cosim_kwargs go to
-    cosimulate (H, method, lead_in, vehicle_start_values)."""
+    names, SI), so that a failure or an interruption keeps the speeds finished; `done` maps speeds
+    (km/h) to rows already computed with the same settings (CrossingLog.done), which are taken as
+    they are instead of being run again (on_speed and `csv` see only the crossings run now);
+    cosim_kwargs go to cosimulate (H, method, lead_in, vehicle_start_values)."""
     crossing = crossing_peaks(n_vehicles, duration, bridge=bridge, track_at=track_at, flange_angle=flange_angle,
                               flange_mu=flange_mu, **cosim_kwargs)
     if csv is not None:
         Path(csv).write_text(",".join(n for n, _ in CURVE_DTYPE) + "\n")
     rows = []
     for s in speeds_kmh:
+        if done is not None and float(s) in done:
+            rows.append(tuple(float(x) for x in done[float(s)]))
+            continue
         rows.append(crossing(float(s)))
         if csv is not None:     # each speed as it finishes: an interruption keeps what was computed
             with open(csv, "a") as f:
@@ -200,12 +207,15 @@ class ResonanceCurve:
     """A resonance curve with its local maxima refined: ``points`` the crossings run (grid and
     refinement, sorted by speed; fields as resonance_curve, and ``refined``), ``peaks`` the
     refined local maxima (largest first), ``spacing_m`` the train's regular load spacing s (m)
-    and ``resonance_speeds_kmh`` the speeds n0 s / i (i, km/h) inside the speeds asked for."""
+    and ``resonance_speeds_kmh`` the speeds n0 s / i (i, km/h) inside the speeds asked for;
+    ``reused`` of the points came from crossings done before (refined_resonance_curve's `done`)."""
     points: np.ndarray
     peaks: list[ResonancePeak]
     n0_hz: float
     spacing_m: float
     resonance_speeds_kmh: list[tuple[int, float]] = field(default_factory=list)
+    #: how many of the points were taken from the crossings already done (`done`), not run
+    reused: int = 0
 
     @property
     def largest(self) -> ResonancePeak:
@@ -230,12 +240,17 @@ def local_maxima(values: np.ndarray) -> list[int]:
 
 def refined_resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], duration: float | None = None, *,
                             refine_kmh: float = 1.0, spacing: float = VEHICLE_SPACING,
-                            bridge: Mapping[str, float] | None = None, on_speed=None, **kwargs) -> ResonanceCurve:
+                            bridge: Mapping[str, float] | None = None, on_speed=None,
+                            done: Mapping[float, Sequence[float]] | None = None, **kwargs) -> ResonanceCurve:
     """The resonance curve over `speeds_kmh` (km/h, increasing), each local maximum of the peak
     deck acceleration then refined by golden-section search between its two neighbours until
     the speed is known to `refine_kmh` km/h or better. spacing: the train's regular vehicle
-    spacing s (m, cosimulate's), whose speeds n0 s / i are listed. Other arguments as
-    resonance_curve (duration, track_at, flange_angle, flange_mu, H, method, lead_in, ...)."""
+    spacing s (m, cosimulate's), whose speeds n0 s / i are listed. done: rows of crossings
+    already run with the same settings, by speed (km/h; CrossingLog.done): each crossing is
+    deterministic and independent of the others, so these are taken instead of being run again,
+    on the grid and in the refinement alike, which then takes the same path as a run without
+    them; on_speed(row) is called for each crossing run now. Other arguments as resonance_curve
+    (duration, track_at, flange_angle, flange_mu, H, method, lead_in, ...)."""
     positive("refine_kmh", refine_kmh, "km/h")
     speeds = [float(s) for s in speeds_kmh]
     if any(b <= a for a, b in zip(speeds[:-1], speeds[1:])):
@@ -243,13 +258,21 @@ def refined_resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], durati
     crossing = crossing_peaks(n_vehicles, duration, bridge=bridge, spacing=spacing, **kwargs)
     rows: list[tuple] = []
     refined: list[bool] = []
+    known = {float(k): tuple(float(x) for x in v) for k, v in (done or {}).items()}
+    reused = 0
 
     def run(s: float, is_refinement: bool) -> tuple:
-        row = crossing(s)
+        nonlocal reused
+        if s in known:
+            row = known[s]
+            reused += 1
+        else:
+            row = crossing(s)
+            known[s] = row
+            if on_speed is not None:
+                on_speed(row)
         rows.append(row)
         refined.append(is_refinement)
-        if on_speed is not None:
-            on_speed(row)
         return row
     grid = [run(s, False) for s in speeds]
     acc = np.array([r[1] for r in grid])
@@ -270,4 +293,114 @@ def refined_resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], durati
     pts = np.array([rows[i] + (refined[i],) for i in order], dtype=CURVE_DTYPE + [("refined", bool)])
     n0 = float(deck_frequencies(bridge)[0])
     rs = [(i, v * KMH) for i, v in resonance_speeds(n0, spacing, speeds[0] / KMH, speeds[-1] / KMH)]
-    return ResonanceCurve(points=pts, peaks=peaks, n0_hz=n0, spacing_m=float(spacing), resonance_speeds_kmh=rs)
+    return ResonanceCurve(points=pts, peaks=peaks, n0_hz=n0, spacing_m=float(spacing), resonance_speeds_kmh=rs,
+                          reused=reused)
+
+
+# ------------------------------------------------------------------------------------------------
+# the crossings on disk, for a rerun to resume
+
+
+#: the crossings of a resonance curve in its output folder, and the record of their settings
+RESONANCE_CSV = "resonance.csv"
+RESONANCE_SETTINGS = "resonance_settings.json"
+
+
+def crossing_settings(n_vehicles: int, duration: float | None, *, bridge: Mapping[str, float] | None,
+                      track: str, flange_angle: float = 70.0, flange_mu: float = 0.36,
+                      fmu_dir: Path | str | None = None, **cosim_kwargs) -> dict:
+    """What changes a crossing's row, as CrossingLog records it: the train, the duration (s; None:
+    until the train has left the bridge), the Bridge parameters (SI), `track` (a text that names
+    the track wholly: 'none', a spectrum and seed, or a profile file and its sha256), the
+    flange angle (deg) and friction coefficient, cosimulate's settings (H s, method, lead_in m,
+    spacing m, vehicle_start_values SI, loop) and the sha256 of each FMU the crossings run."""
+    model_dir = Path(fmu_dir) if fmu_dir is not None else None
+
+    def digest(model: str) -> str:
+        return file_digest(model_dir / f"{model}.fmu" if model_dir is not None else fmu_path(model))
+    cosim = dict(H=1e-3, method="gauss-seidel", lead_in=10.0, spacing=VEHICLE_SPACING, loop="auto")
+    cosim.update(cosim_kwargs)
+    out = dict(n_vehicles=int(n_vehicles), duration_s=None if duration is None else float(duration),
+               bridge={k: float(v) for k, v in sorted((bridge or {}).items())}, track=str(track),
+               flange_angle_deg=float(flange_angle), flange_mu=float(flange_mu), H_s=float(cosim.pop("H")),
+               method=str(cosim.pop("method")), lead_in_m=float(cosim.pop("lead_in")),
+               spacing_m=float(cosim.pop("spacing")), loop=str(cosim.pop("loop")),
+               vehicle_start_values={k: float(v) for k, v in sorted((cosim.pop("vehicle_start_values", None)
+                                                                      or {}).items())},
+               fmu_sha256={m: digest(m) for m in ("RailVehicle", "Bridge") + (("Track",) if track != "none" else ())})
+    if cosim:
+        raise ParameterError(f"crossing_settings: {sorted(cosim)} are not settings of a crossing", sorted(cosim)[0])
+    return out
+
+
+def _crossing_cells(row: Sequence[float]) -> str:
+    # repr: the shortest text that reads back as the same double, so that a kept crossing is
+    # taken bit for bit; a figure not resolved (Y/Q at a coarse H) stays 'nan', which numpy's
+    # and pandas' readers read as NaN
+    return ",".join(repr(float(x)) for x in row) + "\n"
+
+
+class CrossingLog:
+    """The crossings of a resonance curve kept in `folder`: RESONANCE_CSV holds one line per
+    crossing (the CURVE_DTYPE fields, SI, exact decimal floats), appended and synced as each is
+    done, and RESONANCE_SETTINGS the settings they were run with (crossing_settings). Opened on a
+    folder that holds crossings of the same settings, ``done`` holds them (by speed, km/h) for
+    refined_resonance_curve to take instead of running them again; of other settings, it raises
+    SettingsMismatch naming what differs, and nothing in the folder changes."""
+
+    def __init__(self, folder: Path | str, settings: Mapping):
+        self.folder = Path(folder)
+        self.csv = self.folder / RESONANCE_CSV
+        record = self.folder / RESONANCE_SETTINGS
+        if not record.exists() and self.csv.exists():
+            raise SettingsMismatch(f"{self.csv} was written without a record of its settings ({RESONANCE_SETTINGS}): "
+                                   "its crossings cannot be reused; use another output folder, or remove that file")
+        self.folder.mkdir(parents=True, exist_ok=True)
+        done = self._read() if record.exists() and self.csv.exists() else {}
+        check_settings(record, settings, "resonance-curve crossings")
+        remove_tmp_files(self.folder)
+        self.done: dict[float, tuple] = done
+        # the kept crossings in the log's form (a finished curve's file also has `refined`), so
+        # that the new ones can be appended to it
+        atomic_write(self.csv, (self._header() + "".join(_crossing_cells(r) for r in done.values())).encode())
+
+    @staticmethod
+    def _header(refined: bool = False) -> str:
+        return ",".join([n for n, _ in CURVE_DTYPE] + (["refined"] if refined else [])) + "\n"
+
+    def _read(self) -> dict[float, tuple]:
+        text = self.csv.read_text()
+        if text and not text.endswith("\n"):
+            text = text[:text.rfind("\n") + 1]      # a line cut by a kill during its write
+        lines = text.splitlines()
+        names = [n for n, _ in CURVE_DTYPE]
+        if not lines or lines[0].split(",")[:len(names)] != names:
+            raise SettingsMismatch(f"{self.csv}: not the crossings of a resonance curve (header "
+                                   f"{lines[0] if lines else '(empty)'!r}); use another output folder")
+        width = len(lines[0].split(","))
+        out: dict[float, tuple] = {}
+        for k, line in enumerate(lines[1:], start=2):
+            try:
+                cells = [float(c) for c in line.split(",")]
+            except ValueError:
+                cells = []
+            if len(cells) != width:
+                raise SettingsMismatch(f"{self.csv}, line {k}: {line!r} is not a crossing's row; use another output "
+                                       "folder")
+            out[cells[0]] = tuple(cells[:len(names)])
+        return out
+
+    def append(self, row: Sequence[float]) -> None:
+        """Keep one crossing's row (a resonance curve's on_speed): one line, flushed and synced."""
+        with open(self.csv, "a") as f:
+            f.write(_crossing_cells(row))
+            f.flush()
+            os.fsync(f.fileno())
+        self.done[float(row[0])] = tuple(float(x) for x in row)
+
+    def write_curve(self, points: np.ndarray) -> Path:
+        """Replace the log by the finished curve's points (sorted by speed, with the `refined`
+        flag as 1 or 0), atomically; a rerun reads either form."""
+        names = [n for n, _ in CURVE_DTYPE] + ["refined"]
+        body = "".join(_crossing_cells([float(p[n]) for n in names]) for p in points)
+        return atomic_write(self.csv, (self._header(refined=True) + body).encode())

@@ -12,10 +12,12 @@ from pathlib import Path
 
 from ..analyses.assessment import (DECK_LIMIT_SOURCE, DECK_LIMITS, curve_safety, track_summary, wheel_safety,
                                    yq_text)
-from ..analyses.bridge import CURVE_DTYPE, acceleration_cutoff, bridge_summary, deck_frequencies, refined_resonance_curve
+from ..analyses.bridge import (CrossingLog, acceleration_cutoff, bridge_summary, crossing_settings, deck_frequencies,
+                               refined_resonance_curve)
+from ..analyses.resume import SettingsMismatch, file_digest
 from ..core.errors import SimulationError
 from ..core.fmu import model_parameter
-from ..core.results import CSV_FORMAT, write_csv
+from ..core.results import write_csv
 from ..core.units import KMH
 from ..cosim.components import ProfileComponent
 from ..cosim.compiled import check_loop
@@ -97,6 +99,39 @@ def _cosimulate_keeping(out: Path, *args, **kwargs) -> CosimResult:
         raise
 
 
+#: the options behind each setting a resonance curve's crossings are kept with (crossing_settings)
+CROSSING_SETTING_FLAGS = {"n_vehicles": "--vehicles", "duration_s": "--duration", "bridge": "--span/--set-bridge",
+                          "track": "--track/--seed/--profile", "flange_angle_deg": "--flange-angle",
+                          "flange_mu": "--flange-mu", "H_s": "--H", "method": "--method", "lead_in_m": "--lead-in",
+                          "loop": "--loop", "vehicle_start_values": "--set",
+                          "fmu_sha256": "the FMUs (rebuilt since)", "spacing_m": "the vehicle spacing"}
+
+
+def _track_text(args: argparse.Namespace) -> str:
+    """The track of a resonance curve's crossings, named wholly: a profile by its file and sha256."""
+    if getattr(args, "profile", None):
+        return f"profile {Path(args.profile).resolve()} sha256 {file_digest(args.profile)}"
+    if args.track in ("low", "high"):
+        return f"{args.track} disturbance, seed {one_seed(args) or 1}"
+    return "none"
+
+
+def _crossing_log(args: argparse.Namespace, out: Path, bp: dict, vsv: dict, common: dict) -> CrossingLog:
+    """The crossings kept in --out (CrossingLog); UsageError naming the options whose values differ
+    from those the kept crossings were run with."""
+    settings = crossing_settings(args.vehicles, args.duration, bridge=bp, track=_track_text(args),
+                                 flange_angle=args.flange_angle, flange_mu=args.flange_mu, **common)
+    try:
+        return CrossingLog(out, settings)
+    except SettingsMismatch as exc:
+        if not exc.differences:
+            raise UsageError(f"--out {out}: {exc}") from None
+        raise UsageError(f"--out {out} holds the crossings of a resonance curve run with other settings ("
+                         + "; ".join(f"{CROSSING_SETTING_FLAGS.get(k, k)}: {a!r} there, {b!r} now"
+                                     for k, (a, b) in exc.differences.items())
+                         + "): give another --out, or remove that folder to start again") from None
+
+
 def cmd_bridge(args: argparse.Namespace) -> int:
     speeds = speed_range(args)
     if speeds is not None and args.speed is not None:
@@ -120,19 +155,19 @@ def cmd_bridge(args: argparse.Namespace) -> int:
     limit = DECK_LIMITS[args.deck]
     with output_dir(args.out) as out:
         if speeds is not None:
-            log = out / "resonance.csv"            # a line per crossing as it is done (grid, then refinement)
-            log.write_text(",".join(n for n, _ in CURVE_DTYPE) + "\n")
+            log = _crossing_log(args, out, bp, vsv, common)     # the crossings a rerun reuses, or refused
 
             def show(row) -> None:
-                with open(log, "a") as f:
-                    f.write(",".join([CSV_FORMAT] * len(row)) % tuple(float(x) for x in row) + "\n")
+                log.append(row)                      # kept at once: an interruption keeps it
                 print(f"{row[0]:6.1f} km/h  peak acceleration {row[1]:6.3f} m/s²  peak deflection "
                       f"{row[2] * 1e3:6.3f} mm", flush=True)
+            if log.done:
+                print(f"reusing the {len(log.done)} crossing(s) kept in {log.csv}", flush=True)
             curve = refined_resonance_curve(args.vehicles, speeds, args.duration, refine_kmh=args.refine, bridge=bp,
                                             track_at=track_at, flange_angle=args.flange_angle,
-                                            flange_mu=args.flange_mu, on_speed=show, **common)
+                                            flange_mu=args.flange_mu, on_speed=show, done=log.done, **common)
             arr = curve.points
-            csv = write_csv(arr, log)              # then the whole curve, sorted by speed, with its refined flag
+            csv = log.write_curve(arr)             # then the whole curve, sorted by speed, with its refined flag
             fig = plot_resonance(arr["speed_kmh"], arr["peak_acceleration"],
                                  [(i, v / KMH) for i, v in curve.resonance_speeds_kmh], out / "resonance.png",
                                  f"{args.vehicles} vehicles on a {args.span:g} m span, n0 = {freqs[0]:.2f} Hz, "
@@ -148,7 +183,10 @@ def cmd_bridge(args: argparse.Namespace) -> int:
                            largest=dict(speed_kmh=big.speed_kmh, acceleration_ms2=big.peak_acceleration),
                            resonance_speeds_kmh={str(i): v for i, v in curve.resonance_speeds_kmh},
                            deck=args.deck, deck_limit_ms2=limit, deck_limit_source=DECK_LIMIT_SOURCE,
-                           safety=curve_safety(arr, vsv, args.flange_angle, args.flange_mu), **settings)
+                           safety=curve_safety(arr, vsv, args.flange_angle, args.flange_mu),
+                           # the crossings whose Y/Q this H cannot resolve: 'nan' in resonance.csv
+                           max_YQ_not_resolved_kmh=[float(v) for v, y in zip(arr["speed_kmh"], arr["max_YQ"])
+                                                    if not math.isfinite(y)], **settings)
             (out / "resonance.json").write_text(json_text(summary))
             print(f"n0 = {freqs[0]:.3f} Hz; resonance speeds n0*s/i (s = {VEHICLE_SPACING:g} m): "
                   + ", ".join(f"{v:.0f} km/h (i={i})" for i, v in curve.resonance_speeds_kmh))
@@ -159,6 +197,7 @@ def cmd_bridge(args: argparse.Namespace) -> int:
             print(f"largest peak acceleration {big.peak_acceleration:.3f} m/s² at {big.speed_kmh:.1f} km/h "
                   f"({args.deck} deck limit {limit:g} m/s², unconfirmed)")
             print_safety(summary["safety"])
+            print(f"crossings: {len(arr) - curve.reused} run now, {curve.reused} reused from an earlier run")
             print(f"wrote {csv}, {fig}, {out / 'resonance.json'}")
             return 0
         r = _cosimulate_keeping(out, args.vehicles, speed, args.duration, bridge=bp, track=track_at(speed / KMH),
