@@ -11,23 +11,27 @@ hunting starts where straight running can no longer absorb it.
 """
 from __future__ import annotations
 
+import io
 import math
 import multiprocessing
 import multiprocessing.pool
 import signal
+import warnings
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Iterator, Mapping, Sequence
+from typing import Any, Callable, Iterator, Mapping, Sequence
 
 import numpy as np
 
+from ..core.errors import SimulationError
 from ..core.fmu import WHEELSETS, fmi_version_for, model_parameter, resolve
 from ..core.instance import open_instance
 from ..core.units import KMH
 from ..core.validation import check_start_values, positive, speed_grid
 from ..core.validation import speeds_kmh as check_speeds
 from .metrics import RECORD, metrics_dtype, static_axle_load, window_metrics
+from .resume import atomic_write, check_settings, file_digest, remove_tmp_files
 
 
 @dataclass(frozen=True)
@@ -67,7 +71,8 @@ def continuation(speeds_kmh: Sequence[float], dwell: float = 60.0, first_dwell: 
                  start_values: Mapping[str, float] | None = None, kick: Kick | None = None,
                  start_state: tuple[float, bytes] | None = None, fmu: Path | str | None = None,
                  progress: bool = False, series: bool = False, states: bool = False,
-                 on_speed: Callable[[dict], None] | None = None, *, fmi_version: int | str | None = None) -> Branch:
+                 on_speed: Callable[[dict], None] | None = None, *, fmi_version: int | str | None = None,
+                 on_state: Callable[[np.ndarray, tuple[float, bytes]], None] | None = None) -> Branch:
     """Run one FMU instance through `speeds_kmh` in the given order, keeping its state from one
     speed to the next (the tunable ``v`` is changed between communication steps).
 
@@ -79,7 +84,9 @@ def continuation(speeds_kmh: Sequence[float], dwell: float = 60.0, first_dwell: 
     (start_values must then hold the same parameters). fmi_version: 2 or 3, the FMI version of
     the FMU to run (None: that of `fmu`, or 2 for the default FMU; the model and its bits are
     the same in both).
-    on_speed(row) is called after each speed (e.g. to report progress)."""
+    on_speed(row) is called after each speed (e.g. to report progress); before it, on_state(row,
+    (time s, serialized FMU state)) with the row as a one-row array of the branch's dtype (e.g. to
+    keep both on disk: BranchStore)."""
     speeds = check_speeds(speeds_kmh)
     first_dwell = dwell if first_dwell is None else first_dwell
     dt = positive("output_interval", output_interval, "s")
@@ -136,10 +143,14 @@ def continuation(speeds_kmh: Sequence[float], dwell: float = 60.0, first_dwell: 
                     for name in RECORD:
                         chunk[name] = res[name][1:]
                     chunks.append(chunk)
-                if states:
+                if states or on_state is not None:
                     st = inst.get_state()
-                    saved.append((t, inst.serialize_state(st)))
+                    kept = (t, inst.serialize_state(st))
                     inst.free_state(st)
+                    if states:
+                        saved.append(kept)
+                    if on_state is not None:
+                        on_state(_row_array([row]), kept)
                 if bar is not None:
                     bar.update(1)
                 if on_speed is not None:
@@ -147,9 +158,17 @@ def continuation(speeds_kmh: Sequence[float], dwell: float = 60.0, first_dwell: 
     finally:
         if bar is not None:
             bar.close()
-    dtype = metrics_dtype() + [("t_end_s", float)]
-    out = np.array([tuple(r[name] for name, _ in dtype) for r in rows], dtype=dtype)
-    return Branch(out, np.concatenate(chunks) if series else None, saved if states else None)
+    return Branch(_row_array(rows), np.concatenate(chunks) if series else None, saved if states else None)
+
+
+def row_dtype() -> list:
+    """The dtype of a continuation's rows: the sweep's metric columns and t_end_s (s)."""
+    return metrics_dtype() + [("t_end_s", float)]
+
+
+def _row_array(rows: Sequence[Mapping]) -> np.ndarray:
+    dtype = row_dtype()
+    return np.array([tuple(r[name] for name, _ in dtype) for r in rows], dtype=dtype)
 
 
 def _kick_inputs(kick: Kick, bump: float, v: float, dt: float, read_x: Callable, set_rail: Callable):
@@ -234,11 +253,12 @@ def _merge(rows: np.ndarray, k: int, extra: np.ndarray) -> np.ndarray:
     return np.concatenate([rows[:k + 1], extra.astype(rows.dtype), rows[k + 1:]])
 
 
-def refine_down(branch: Branch, fine_step_kmh: float, **kw) -> np.ndarray:
+def refine_down(branch: Branch, fine_step_kmh: float, store: "BranchStore | None" = None, **kw) -> np.ndarray:
     """Rows of a downward branch with the speeds between its last hunting speed (reached by
     unbroken hunting from the top) and the next one filled in at `fine_step_kmh`, continued
-    from the saved FMU state of the last hunting speed. kw: continuation's settings (dwell,
-    window, output_interval, start_values, fmu). Needs a branch run with states=True."""
+    from the saved FMU state of the last hunting speed (and kept in `store`, if given, resuming
+    after the speeds kept there: kept_continuation). kw: continuation's settings (dwell, window,
+    output_interval, start_values, fmu). Needs a branch run with states=True."""
     rows = branch.rows
     k = None
     for i, r in enumerate(rows):
@@ -251,14 +271,16 @@ def refine_down(branch: Branch, fine_step_kmh: float, **kw) -> np.ndarray:
     speeds = [s for s in np.arange(hi - fine_step_kmh, lo + 1e-9, -fine_step_kmh) if s > lo + 1e-9]
     if not speeds or branch.states is None:
         return rows
-    fine = continuation(speeds, start_state=branch.states[k], **kw).rows
+    fine = kept_continuation(speeds, store, start_state=branch.states[k], **kw).rows
     return _merge(rows, k, fine)
 
 
-def refine_up(branch: Branch, fine_step_kmh: float, kick: Kick | None, **kw) -> np.ndarray:
+def refine_up(branch: Branch, fine_step_kmh: float, kick: Kick | None, store: "BranchStore | None" = None,
+              **kw) -> np.ndarray:
     """Rows of an upward branch with the speeds between its last quiet speed and its first
     hunting one filled in at `fine_step_kmh`, continued from the saved state of the last quiet
-    speed with the same `kick`. Needs a branch run with states=True."""
+    speed with the same `kick` (kept in `store`, if given, as refine_down). Needs a branch run
+    with states=True."""
     rows = branch.rows
     onset = next((i for i, r in enumerate(rows) if hunting(r)), None)
     if onset is None or onset == 0 or branch.states is None:
@@ -268,18 +290,21 @@ def refine_up(branch: Branch, fine_step_kmh: float, kick: Kick | None, **kw) -> 
     speeds = [s for s in np.arange(lo + fine_step_kmh, hi - 1e-9, fine_step_kmh) if s < hi - 1e-9]
     if not speeds:
         return rows
-    fine = continuation(speeds, start_state=branch.states[k], kick=kick, **kw).rows
+    fine = kept_continuation(speeds, store, start_state=branch.states[k], kick=kick, **kw).rows
     return _merge(rows, k, fine)
 
 
 @dataclass
-@dataclass
 class NonlinearAnalysis:
-    """Both continuation branches (coarse, with the boundary refined) and what they show."""
+    """Both continuation branches (coarse, with the boundary refined) and what they show;
+    ``runs``, when the speeds were kept on disk (nonlinear_analysis's keep_dir): for each
+    sequence ('down', 'down_fine', 'up', 'up_fine'), (speeds taken from an earlier run, speeds
+    run now)."""
     down: np.ndarray
     up: np.ndarray
     critical: NonlinearCritical
     settings: dict
+    runs: dict = field(default_factory=dict)
 
 
 
@@ -297,20 +322,186 @@ def branch_settings(dwell: float, up_dwell: float, window: float, output_interva
                 fmi_version=fmi_version_for(fmu, fmi_version))
 
 
-def branch_job(direction: str, speeds: list, settings: dict) -> np.ndarray:
-    """One branch ('down' or 'up'), coarse then refined, with branch_settings' `settings` (a
-    top-level function, for process pools)."""
+# ------------------------------------------------------------------------------------------------
+# the speeds of a continuation kept on disk, for a rerun to resume
+
+
+#: the folder of a nonlinear analysis's output folder that keeps each continuation speed, and the
+#: record of the settings in it
+KEPT_DIR = "continuation_kept"
+KEPT_SETTINGS = "settings.json"
+#: the sequences of speeds a nonlinear analysis keeps: each branch and its refinement
+SEQUENCES = ("down", "down_fine", "up", "up_fine")
+
+
+class ContinuationFailed(SimulationError):
+    """A continuation failed partway (its FMU refused a step): ``sequence`` ('down', 'up', ...
+    or 'continuation'), ``speed_kmh`` the speed it failed at and ``finished`` the speeds finished
+    before it (kept on disk, when the continuation kept its speeds)."""
+
+    def __init__(self, message: str, sequence: str = "continuation", speed_kmh: float = math.nan,
+                 finished: int = 0, cause: SimulationError | None = None):
+        super().__init__(message, cause.status if cause else "failed", cause.time if cause else None,
+                         cause.log if cause else ())
+        self.sequence, self.speed_kmh, self.finished = sequence, float(speed_kmh), int(finished)
+
+
+class BranchStore:
+    """The speeds of one sequence `name` of a continuation kept in `folder`: speed i of it as the
+    file ``name.iii.npz``, which holds its row (one row of row_dtype), the time at its end (s) and
+    the serialized FMU state there, written atomically once the speed is finished. ``reused``
+    counts the speeds load gave back, ``ran`` those kept since."""
+
+    def __init__(self, folder: Path | str, name: str):
+        self.folder, self.name = Path(folder), str(name)
+        self.reused = 0
+        self.ran = 0
+
+    def _path(self, i: int) -> Path:
+        return self.folder / f"{self.name}.{i:03d}.npz"
+
+    def _index(self, path: Path) -> int | None:
+        tail = path.name[len(self.name) + 1:-len(".npz")]
+        return int(tail) if tail.isdigit() else None
+
+    def load(self, speeds_kmh: Sequence[float]) -> tuple[np.ndarray, list[tuple[float, bytes]]]:
+        """The rows and end states of the longest run of kept speeds that begins `speeds_kmh`
+        (km/h, in order); files beyond it (kept on another path of speeds) are removed, so that
+        the speeds after it run again."""
+        rows, states = [], []
+        for i, s in enumerate(speeds_kmh):
+            try:
+                with np.load(self._path(i), allow_pickle=False) as z:
+                    row, t, state = z["row"], float(z["time"][0]), z["state"].tobytes()
+            except (OSError, ValueError, KeyError):        # not kept (or unreadable): runs again
+                break
+            if row.dtype != np.dtype(row_dtype()) or len(row) != 1 or float(row["speed_kmh"][0]) != float(s):
+                break
+            rows.append(row)
+            states.append((t, state))
+        for path in self.folder.glob(f"{self.name}.*.npz"):
+            i = self._index(path)
+            if i is not None and i >= len(rows):
+                path.unlink()
+        self.reused += len(rows)
+        return (np.concatenate(rows) if rows else np.zeros(0, dtype=row_dtype())), states
+
+    def keep(self, i: int, row: np.ndarray, state: tuple[float, bytes]) -> None:
+        """Keep speed i of the sequence: its one-row array and (time s, serialized state)."""
+        buf = io.BytesIO()
+        np.savez(buf, row=row, time=np.array([float(state[0])]), state=np.frombuffer(state[1], dtype=np.uint8))
+        atomic_write(self._path(i), buf.getvalue())
+        self.ran += 1
+
+    def count(self) -> int:
+        """How many speeds are kept, from the first on without a gap (what a rerun takes up)."""
+        n = 0
+        while self._path(n).exists():
+            n += 1
+        return n
+
+
+def kept_speeds(folder: Path | str) -> dict[str, int]:
+    """The speeds kept in a nonlinear analysis's keep_dir, per sequence (SEQUENCES), none left out."""
+    return {name: BranchStore(folder, name).count() for name in SEQUENCES}
+
+
+def kept_continuation(speeds_kmh: Sequence[float], store: BranchStore | None, *,
+                      start_state: tuple[float, bytes] | None = None, first_dwell: float | None = None,
+                      on_speed: Callable[[dict], None] | None = None, **kw) -> Branch:
+    """continuation(speeds_kmh, states=True, ...) whose speeds are kept in `store` as each
+    finishes, resuming after those already kept there: the first speed not kept starts from the
+    FMU state at the end of the last kept one (a continuation is deterministic, so the rows are
+    those of a run without a break, bit for bit). on_speed sees the speeds run now. kw:
+    continuation's settings. Raises ContinuationFailed (the speeds finished before stay kept)
+    when the FMU fails partway."""
+    speeds = [float(s) for s in speeds_kmh]
+    label = store.name if store is not None else "continuation"
+    rows, states = store.load(speeds) if store is not None else (np.zeros(0, dtype=row_dtype()), [])
+    m = len(rows)
+    if m == len(speeds):
+        return Branch(rows, None, states)
+    finished = m
+
+    def keep(row: np.ndarray, state: tuple[float, bytes]) -> None:
+        nonlocal finished
+        if store is not None:
+            store.keep(finished, row, state)
+        finished += 1
+    try:
+        br = continuation(speeds[m:], start_state=states[-1] if m else start_state,
+                          first_dwell=None if m else first_dwell, states=True, on_speed=on_speed, on_state=keep, **kw)
+    except SimulationError as exc:
+        kept = f", kept in {store.folder}" if store is not None else ""
+        raise ContinuationFailed(f"the {label} continuation failed at {speeds[finished]:g} km/h, after {finished} of "
+                                 f"{len(speeds)} speeds{kept}: {exc}", label, speeds[finished], finished, exc) from exc
+    return Branch(np.concatenate([rows, br.rows]), None, states + br.states)
+
+
+def _branch(direction: str, speeds: list, settings: dict, keep_dir: str | None = None,
+            on_speed: Callable[[dict], None] | None = None) -> tuple[np.ndarray, dict]:
+    """branch_job's rows and, with keep_dir, the speeds reused and run per sequence."""
+    stores = {n: BranchStore(keep_dir, n) for n in (direction, f"{direction}_fine")} if keep_dir else {}
     kw = dict(window=settings["window"], output_interval=settings["output_interval"],
-              start_values=settings["start_values"], fmu=settings["fmu"], fmi_version=settings.get("fmi_version"))
+              start_values=settings["start_values"], fmu=settings["fmu"], fmi_version=settings.get("fmi_version"),
+              on_speed=on_speed)
+    fine_store = stores.get(f"{direction}_fine")
     if direction == "down":
-        br = continuation(speeds, dwell=settings["dwell"], first_dwell=settings["first_dwell"], states=True, **kw)
-        return refine_down(br, settings["fine_step"], dwell=settings["dwell"], **kw) if settings["fine_step"] else br.rows
-    kick = Kick(**settings["kick"])
-    sv = dict(settings["start_values"] or {})
-    sv.setdefault("qd_start[23]", 0.0)          # straight running; the kicks disturb it
-    kw["start_values"] = sv
-    br = continuation(speeds, dwell=settings["up_dwell"], kick=kick, states=True, **kw)
-    return refine_up(br, settings["fine_step"], kick, dwell=settings["up_dwell"], **kw) if settings["fine_step"] else br.rows
+        br = kept_continuation(speeds, stores.get("down"), dwell=settings["dwell"], first_dwell=settings["first_dwell"],
+                               **kw)
+        rows = (refine_down(br, settings["fine_step"], fine_store, dwell=settings["dwell"], **kw)
+                if settings["fine_step"] else br.rows)
+    else:
+        kick = Kick(**settings["kick"])
+        sv = dict(settings["start_values"] or {})
+        sv.setdefault("qd_start[23]", 0.0)          # straight running; the kicks disturb it
+        kw["start_values"] = sv
+        br = kept_continuation(speeds, stores.get("up"), dwell=settings["up_dwell"], kick=kick, **kw)
+        rows = (refine_up(br, settings["fine_step"], kick, fine_store, dwell=settings["up_dwell"], **kw)
+                if settings["fine_step"] else br.rows)
+    return rows, {n: (st.reused, st.ran) for n, st in stores.items()}
+
+
+def branch_job(direction: str, speeds: list, settings: dict, keep_dir: str | None = None,
+               on_speed: Callable[[dict], None] | None = None) -> np.ndarray:
+    """One branch ('down' or 'up'), coarse then refined, with branch_settings' `settings` (a
+    top-level function, for process pools). keep_dir: a folder where each speed is kept as it
+    finishes (BranchStore, sequences `direction` and `direction`_fine) and from which a rerun
+    with the same settings resumes (nonlinear_analysis checks the settings); on_speed(row) is
+    called after each speed run now."""
+    return _branch(direction, speeds, settings, keep_dir, on_speed)[0]
+
+
+def kept_settings(settings: Mapping[str, Any], down_speeds: Sequence[float], up_speeds: Sequence[float]) -> dict:
+    """What KEPT_SETTINGS records of a nonlinear analysis: its branch settings with the FMU as
+    its sha256 (not its path), and both branches' speeds (km/h)."""
+    out = {k: v for k, v in settings.items() if k != "fmu"}
+    out.update(fmu_sha256=file_digest(settings["fmu"]), down_speeds_kmh=[float(x) for x in down_speeds],
+               up_speeds_kmh=[float(x) for x in up_speeds])
+    return out
+
+
+def in_worker(fn: Callable, *args) -> tuple[Any, list, BaseException | None]:
+    """fn(*args) as a pool worker runs it: (its result or None, the warnings it raised as
+    (category, message) pairs, the exception it raised or None). The warnings are not shown in
+    the worker, whose display the caller does not control, but returned for the caller to raise
+    again (rewarn); the exception is returned rather than raised so that the warnings before it
+    are not lost."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("default")     # each distinct warning once
+        try:
+            result, error = fn(*args), None
+        except Exception as exc:    # returned: the caller raises it after showing the warnings
+            result, error = None, exc
+    return result, [(w.category, str(w.message)) for w in caught], error
+
+
+def rewarn(prefix: str, caught: Sequence[tuple]) -> None:
+    """Raise again, in the calling process, the warnings in_worker returned, each message after
+    `prefix`, so that they show as this process shows warnings (the CLI: one line)."""
+    for category, message in caught:
+        cat = category if isinstance(category, type) and issubclass(category, Warning) else UserWarning
+        warnings.warn(f"{prefix}: {message}", cat, stacklevel=2)
 
 
 def _leave_interrupts_to_the_parent() -> None:
@@ -341,13 +532,21 @@ def nonlinear_analysis(top_kmh: float = 300.0, bottom_kmh: float = 60.0, up_from
                        first_dwell: float | None = None, up_dwell: float = 120.0, window: float = 10.0,
                        output_interval: float = 0.01, start_values: Mapping[str, float] | None = None,
                        kick: Kick | None = None, fmu: Path | str | None = None, parallel: bool = True,
-                       progress: bool = False, *, fmi_version: int | str | None = None) -> NonlinearAnalysis:
+                       progress: bool = False, *, fmi_version: int | str | None = None,
+                       keep_dir: Path | str | None = None) -> NonlinearAnalysis:
     """Downward continuation top_kmh -> bottom_kmh and upward continuation up_from_kmh -> top_kmh
     in steps of step_kmh (km/h), dwell / up_dwell s per speed, the boundaries refined at
     fine_step_kmh (None: not refined). The down branch starts from the paper's disturbance (or
     `start_values`), the up branch from straight running, kicked at every speed (`kick`, default
     Kick()). With `parallel`, the two branches run in two processes. fmi_version: 2 or 3 (None:
-    that of `fmu`, or 2 for the default FMU)."""
+    that of `fmu`, or 2 for the default FMU).
+
+    keep_dir: a folder where every speed's row and end state are kept as it finishes
+    (BranchStore; KEPT_SETTINGS records the settings): a rerun with the same settings takes the
+    kept speeds and runs only the rest, each branch and refinement from its last kept state;
+    with other settings it raises SettingsMismatch naming them. When a branch fails
+    (ContinuationFailed), the other still runs to its end, and the first failure is raised. The
+    warnings the branches raise are raised again here, after 'continuation down: ' or '... up: '."""
     version = fmi_version_for(fmu, fmi_version)
     path = resolve(fmu, version)
     check_start_values(dict(start_values or {}), path)
@@ -358,12 +557,29 @@ def nonlinear_analysis(top_kmh: float = 300.0, bottom_kmh: float = 60.0, up_from
                                first_dwell, fmi_version=version)
     settings.update(top_kmh=float(top_kmh), bottom_kmh=float(bottom_kmh), up_from_kmh=float(up_from_kmh),
                     step_kmh=float(step_kmh))
+    keep = None
+    if keep_dir is not None:
+        Path(keep_dir).mkdir(parents=True, exist_ok=True)
+        check_settings(Path(keep_dir) / KEPT_SETTINGS, kept_settings(settings, down_speeds, up_speeds),
+                       "continuation speeds")
+        remove_tmp_files(keep_dir)
+        keep = str(keep_dir)
+    jobs = (("down", down_speeds), ("up", up_speeds))
     if parallel:
         with branch_pool(2) as pool:
-            fd = pool.apply_async(branch_job, ("down", down_speeds, settings))
-            fu = pool.apply_async(branch_job, ("up", up_speeds, settings))
-            down, up = fd.get(), fu.get()
+            pending = [(d, pool.apply_async(in_worker, (_branch, d, sp, settings, keep))) for d, sp in jobs]
+            # both awaited, also when one fails: the other's speeds are then all finished and kept
+            outcomes = [(d, job.get()) for d, job in pending]
     else:
-        down = branch_job("down", down_speeds, settings)
-        up = branch_job("up", up_speeds, settings)
-    return NonlinearAnalysis(down, up, nonlinear_critical(down, up), settings)
+        outcomes = [(d, in_worker(_branch, d, sp, settings, keep)) for d, sp in jobs]
+    rows, runs, errors = {}, {}, []
+    for d, (result, caught, error) in outcomes:
+        rewarn(f"continuation {d}", caught)
+        if error is not None:
+            errors.append(error)
+        else:
+            rows[d], counts = result
+            runs.update(counts)
+    if errors:
+        raise errors[0]
+    return NonlinearAnalysis(rows["down"], rows["up"], nonlinear_critical(rows["down"], rows["up"]), settings, runs)
