@@ -432,7 +432,7 @@ def kept_continuation(speeds_kmh: Sequence[float], store: BranchStore | None, *,
         br = continuation(speeds[m:], start_state=states[-1] if m else start_state,
                           first_dwell=None if m else first_dwell, states=True, on_speed=on_speed, on_state=keep, **kw)
     except SimulationError as exc:
-        kept = f", kept in {store.folder}" if store is not None else ""
+        kept = f" (kept in {store.folder})" if store is not None and finished else ""
         raise ContinuationFailed(f"the {label} continuation failed at {speeds[finished]:g} km/h, after {finished} of "
                                  f"{len(speeds)} speeds{kept}: {exc}", label, speeds[finished], finished, exc) from exc
     return Branch(np.concatenate([rows, br.rows]), None, states + br.states)
@@ -580,6 +580,12 @@ def nonlinear_analysis(top_kmh: float = 300.0, bottom_kmh: float = 60.0, up_from
         else:
             rows[d], counts = result
             runs.update(counts)
+    if len(errors) > 1 and all(isinstance(e, ContinuationFailed) for e in errors):
+        first, second = errors
+        head, _, log = str(first).partition("\n")
+        raise ContinuationFailed(f"{head}; the {second.sequence} continuation failed too, at {second.speed_kmh:g} "
+                                 f"km/h after {second.finished} speed(s)" + (f"\n{log}" if log else ""),
+                                 first.sequence, first.speed_kmh, first.finished, first)
     if errors:
         raise errors[0]
     return NonlinearAnalysis(rows["down"], rows["up"], nonlinear_critical(rows["down"], rows["up"]), settings, runs)

@@ -11,7 +11,8 @@ import sys
 from pathlib import Path
 from typing import Sequence
 
-from ..analyses.continuation import Kick, nonlinear_analysis
+from ..analyses.continuation import KEPT_DIR, ContinuationFailed, Kick, kept_speeds, nonlinear_analysis
+from ..analyses.resume import SettingsMismatch
 from ..analyses.linear import linear_critical_speed
 from ..analyses.sweep import sweep
 from ..analyses.sweep_table import CSV_NAME, write_table
@@ -126,10 +127,29 @@ def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
             critical_speed_kmh=float(lc.speed_kmh), hunting_frequency_hz=float(lc.frequency_hz),
             eigenvalue_real_per_s=float(lc.eigenvalue.real), eigenvalue_imag_per_s=float(lc.eigenvalue.imag),
             set=sv, fmi_version=f"{args.fmi}.0"), indent=2))
-    na = nonlinear_analysis(top_kmh=args.top, bottom_kmh=args.bottom, up_from_kmh=args.up_from, step_kmh=args.step,
-                            fine_step_kmh=args.fine_step or None, dwell=args.dwell, up_dwell=args.up_dwell,
-                            window=CONTINUATION_WINDOW_S, start_values=sv, kick=Kick(amplitude_m=args.kick),
-                            parallel=True, fmi_version=args.fmi)
+    keep = out / KEPT_DIR if out is not None else None
+    try:
+        na = nonlinear_analysis(top_kmh=args.top, bottom_kmh=args.bottom, up_from_kmh=args.up_from,
+                                step_kmh=args.step, fine_step_kmh=args.fine_step or None, dwell=args.dwell,
+                                up_dwell=args.up_dwell, window=CONTINUATION_WINDOW_S, start_values=sv,
+                                kick=Kick(amplitude_m=args.kick), parallel=True, fmi_version=args.fmi, keep_dir=keep)
+    except SettingsMismatch as exc:
+        raise UsageError(_other_settings(out, exc)) from None
+    except ContinuationFailed as exc:
+        head, _, log = str(exc).partition("\n")
+        print(f"error: {head}; {_kept_text(keep)}" + (f"\n{log}" if log else ""), file=sys.stderr)
+        return 2
+    except KeyboardInterrupt as exc:
+        for sig in (signal.SIGINT, signal.SIGTERM):  # the command is ending: a further signal must not cut it short
+            signal.signal(sig, signal.SIG_IGN)
+        print(f"\nerror: interrupted; {_kept_text(keep) if keep is not None else 'nothing kept (no --out)'}"
+              + ("; run the same command to resume" if keep is not None else ""), file=sys.stderr)
+        return 128 + (signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT)
+    if keep is not None:
+        reused = {n: r for n, (r, _) in na.runs.items() if r}
+        if reused:
+            print("resumed: " + ", ".join(f"{n} {na.runs[n][0]} speed(s) kept, {na.runs[n][1]} run now"
+                                          for n in na.runs if na.runs[n] != (0, 0)))
     if out is not None:                     # written first: what follows only prints
         write_table(out / "continuation_down.csv", na.down)
         write_table(out / "continuation_up.csv", na.up)
@@ -146,6 +166,32 @@ def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
     if out is not None:
         print(f"wrote {out / 'linear.json'}, {out / 'continuation_down.csv'}, {out / 'continuation_up.csv'}")
     return 0
+
+
+#: the options behind each setting the continuation speeds are kept with (continuation.kept_settings)
+KEPT_SETTING_FLAGS = {"dwell": "--dwell", "first_dwell": "--dwell", "up_dwell": "--up-dwell", "fine_step": "--fine-step",
+                      "kick": "--kick", "start_values": "--set", "fmi_version": "--fmi", "top_kmh": "--top",
+                      "bottom_kmh": "--bottom", "up_from_kmh": "--up-from", "step_kmh": "--step",
+                      "down_speeds_kmh": "the downward speeds (--top, --bottom, --step)",
+                      "up_speeds_kmh": "the upward speeds (--up-from, --top, --step)",
+                      "fmu_sha256": "the FMU (rebuilt since)"}
+
+
+def _other_settings(out: Path | None, exc: SettingsMismatch) -> str:
+    """The usage error of a rerun into a folder whose kept speeds have other settings."""
+    if not exc.differences:
+        return f"--out {out}: {exc}"
+    return (f"--out {out} holds continuation speeds run with other settings ("
+            + "; ".join(f"{KEPT_SETTING_FLAGS.get(k, k)}: {a!r} there, {b!r} now" for k, (a, b) in exc.differences.items())
+            + "): give another --out, or remove that folder to start again")
+
+
+def _kept_text(keep: Path) -> str:
+    """What the continuations kept in `keep`, for an error line: 'kept down 3, up 2 speeds in DIR'."""
+    n = kept_speeds(keep)
+    parts = [f"{name} {k}" for name, k in n.items() if k]
+    return (f"kept the finished speeds ({', '.join(parts)}) in {keep}" if parts
+            else f"no speed was finished (nothing kept in {keep})")
 
 
 def cmd_report(args: argparse.Namespace) -> int:

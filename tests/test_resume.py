@@ -1,0 +1,271 @@
+"""Long runs that are interrupted keep what they finished and resume: the resonance curve's
+crossings and the nonlinear continuations' speeds. A resumed run runs only what is missing (counted)
+and gives the same rows, bit for bit, as a run without a break (same machine, same FMU: each
+crossing and each continuation is deterministic); a rerun with other settings is refused, naming
+them, and changes nothing. Kept short: one vehicle, a few speeds, dwells of 2 s."""
+from __future__ import annotations
+
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from railfmu.analyses.bridge import (CURVE_DTYPE, RESONANCE_CSV, RESONANCE_SETTINGS, CrossingLog, crossing_settings,
+                                     refined_resonance_curve)
+from railfmu.analyses.continuation import (KEPT_SETTINGS, BranchStore, ContinuationFailed, Kick, branch_job,
+                                           branch_pool, branch_settings, continuation, in_worker, kept_speeds,
+                                           nonlinear_analysis, rewarn)
+from railfmu.analyses.resume import SettingsMismatch
+from railfmu.cli import main
+from railfmu.core.fmu import resolve
+from railfmu.core.results import read_csv
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# ------------------------------------------------------------------------ resonance curve ----
+
+#: one vehicle over the default 25 m span: 3 grid speeds, the top one's maximum refined to 20
+#: km/h (3 golden-section crossings), 6 crossings of about 2 s simulated each
+CURVE = dict(n_vehicles=1, speeds_kmh=[200.0, 230.0, 260.0], refine_kmh=20.0, bridge={"L": 25.0})
+
+
+def _settings() -> dict:
+    return crossing_settings(1, None, bridge=CURVE["bridge"], track="none")
+
+
+def _curve(log: CrossingLog | None = None, on_speed=None):
+    return refined_resonance_curve(CURVE["n_vehicles"], CURVE["speeds_kmh"], refine_kmh=CURVE["refine_kmh"],
+                                   bridge=CURVE["bridge"], on_speed=on_speed, done=log.done if log else None)
+
+
+@pytest.fixture(scope="module")
+def whole_curve():
+    """The curve run without a break."""
+    return _curve()
+
+
+def test_a_resonance_curve_interrupted_after_two_crossings_resumes_with_only_the_missing_ones(tmp_path, whole_curve):
+    log = CrossingLog(tmp_path, _settings())
+    seen = []
+
+    def keep_then_stop(row) -> None:
+        log.append(row)
+        seen.append(row)
+        if len(seen) == 2:
+            raise KeyboardInterrupt
+    with pytest.raises(KeyboardInterrupt):
+        _curve(log, keep_then_stop)
+    again = CrossingLog(tmp_path, _settings())
+    assert sorted(again.done) == [200.0, 230.0]
+    ran = []
+    curve = _curve(again, lambda row: (again.append(row), ran.append(row[0])))
+    n = len(whole_curve.points)
+    assert n == 6 and len(ran) == n - 2 and curve.reused == 2 and 200.0 not in ran and 230.0 not in ran
+    assert curve.points.tobytes() == whole_curve.points.tobytes()
+    assert curve.peaks == whole_curve.peaks
+    # and a third run runs nothing
+    third = _curve(CrossingLog(tmp_path, _settings()), lambda row: pytest.fail(f"ran {row[0]} km/h again"))
+    assert third.reused == n and third.points.tobytes() == whole_curve.points.tobytes()
+
+
+def _bridge_cli(out: Path, *extra: str) -> list[str]:
+    return ["bridge", "--vehicles", "1", "--speeds", "200:260:30", "--refine", "20", "--no-progress", *extra,
+            "--out", str(out)]
+
+
+def test_the_bridge_command_resumes_a_curve_cut_short_and_writes_the_same_files(tmp_path, capsys):
+    """What an interruption leaves (the settings record, the first crossings' lines, a line cut
+    by the kill): the rerun runs the other crossings only, and its resonance.csv and
+    resonance.json are those of the run without a break, byte for byte."""
+    whole, cut = tmp_path / "whole", tmp_path / "cut"
+    assert main(_bridge_cli(whole)) == 0
+    assert "6 run now, 0 reused" in capsys.readouterr().out
+    lines = (whole / RESONANCE_CSV).read_text().splitlines()
+    cut.mkdir()
+    (cut / RESONANCE_SETTINGS).write_bytes((whole / RESONANCE_SETTINGS).read_bytes())
+    kept = [ln.rsplit(",", 1)[0] for ln in lines[1:] if ln.split(",")[0] in ("200.0", "260.0")]   # without `refined`
+    (cut / RESONANCE_CSV).write_text(lines[0].rsplit(",", 1)[0] + "\n" + "\n".join(kept) + "\n230.0,0.92")
+    assert main(_bridge_cli(cut)) == 0
+    out = capsys.readouterr().out
+    assert "reusing the 2 crossing(s)" in out and "4 run now, 2 reused" in out
+    for name in (RESONANCE_CSV, "resonance.json"):
+        assert (cut / name).read_bytes() == (whole / name).read_bytes(), name
+
+
+def test_a_bridge_rerun_with_other_settings_is_refused_naming_the_options_and_changes_nothing(tmp_path, capsys):
+    out = tmp_path / "curve"
+    assert main(_bridge_cli(out)) == 0
+    capsys.readouterr()
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    for extra, flag in ((("--H", "5e-4"), "--H"), (("--set", "mu=0.1"), "--set"), (("--span", "30"), "--span"),
+                        (("--lead-in", "12"), "--lead-in")):
+        assert main(_bridge_cli(out, *extra)) == 2
+        err = capsys.readouterr().err
+        lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
+        assert len(lines) == 1 and "Traceback" not in err and flag in lines[0] and "other settings" in lines[0], err
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+
+
+def test_a_resonance_csv_without_its_settings_record_is_not_reused(tmp_path):
+    (tmp_path / RESONANCE_CSV).write_text(",".join(n for n, _ in CURVE_DTYPE) + "\n200.0,1,1,1,1,1,1\n")
+    with pytest.raises(SettingsMismatch, match=RESONANCE_SETTINGS):
+        CrossingLog(tmp_path, {"H_s": 1e-3})
+    assert not (tmp_path / RESONANCE_SETTINGS).exists()
+
+
+def test_a_crossing_whose_yq_is_not_resolved_is_kept_as_nan_and_read_back_exactly(tmp_path):
+    """Y/Q that the communication step cannot resolve is 'nan' in resonance.csv (README,
+    "Resonance curves that resume"): read back as NaN by the project's and numpy's readers, and a
+    crossing's other figures exactly (the shortest repr of each double)."""
+    row = (250.0, 0.1 + 0.2, 1 / 3, math.nan, 0.04, 65032.692269508305, 0.0)
+    log = CrossingLog(tmp_path, {"H_s": 0.02})
+    log.append(row)
+    again = CrossingLog(tmp_path, {"H_s": 0.02})
+    kept = again.done[250.0]
+    assert math.isnan(kept[3]) and [x for k, x in enumerate(kept) if k != 3] == [x for k, x in enumerate(row) if k != 3]
+    assert "nan" in (tmp_path / RESONANCE_CSV).read_text().splitlines()[1].split(",")
+    assert math.isnan(read_csv(tmp_path / RESONANCE_CSV)["max_YQ"][0])
+
+
+# -------------------------------------------------------------------- continuations ----
+
+#: the downward branch from developed hunting (15 s at 300 km/h) in coarse steps, 2 s per speed:
+#: hunting holds down to 200 km/h and is gone at 120, so the refinement fills in 195 ... 125
+#: km/h at 5 km/h from the state kept at 200: 4 coarse and 15 fine speeds
+DOWN = [300.0, 200.0, 120.0, 60.0]
+
+
+@pytest.fixture(scope="module")
+def down_settings() -> dict:
+    return branch_settings(2.0, 2.0, 1.0, 0.01, {}, resolve(None), 5.0, Kick(), 15.0)
+
+
+@pytest.fixture(scope="module")
+def whole_down(down_settings) -> np.ndarray:
+    return branch_job("down", DOWN, down_settings)
+
+
+@pytest.mark.parametrize("stop_after", [2, 6])
+def test_a_continuation_interrupted_partway_resumes_from_its_kept_state_bit_for_bit(tmp_path, down_settings,
+                                                                                  whole_down, stop_after):
+    """Stopped after its second speed (coarse) or its sixth (inside the refinement), the branch
+    keeps those speeds; rerun, it runs only the others and its rows are the unbroken branch's."""
+    assert len(whole_down) == 19 and whole_down["hunting"][1] and not whole_down["hunting"][-2]
+    ran: list[float] = []
+
+    def stop(row) -> None:
+        ran.append(row["speed_kmh"])
+        if len(ran) == stop_after:
+            raise KeyboardInterrupt
+    with pytest.raises(KeyboardInterrupt):
+        branch_job("down", DOWN, down_settings, str(tmp_path), stop)
+    assert sum(kept_speeds(tmp_path).values()) == stop_after
+    first = list(ran)
+    ran.clear()
+    rows = branch_job("down", DOWN, down_settings, str(tmp_path), lambda row: ran.append(row["speed_kmh"]))
+    assert len(ran) == len(whole_down) - stop_after and not set(ran) & set(first)
+    assert rows.tobytes() == whole_down.tobytes()
+
+
+def test_a_stray_temporary_file_and_a_state_of_another_path_are_not_taken(tmp_path, down_settings, whole_down):
+    """A kill during a write leaves a temporary file, never a half-written state; a kept speed
+    that is not the one the branch has at that place (another path of speeds) runs again."""
+    branch_job("down", DOWN[:2], down_settings, str(tmp_path))
+    (tmp_path / ".down.002.npz.123.tmp").write_bytes(b"cut short")
+    store = BranchStore(tmp_path, "down")
+    rows, states = store.load([300.0, 210.0, 120.0])
+    assert len(rows) == 1 and store.reused == 1 and not (tmp_path / "down.001.npz").exists()
+    assert rows.tobytes() == whole_down[:1].tobytes() and len(states) == 1
+
+
+def test_nonlinear_analysis_rerun_takes_every_kept_speed_and_refuses_other_settings(tmp_path):
+    kw = dict(top_kmh=300, bottom_kmh=280, up_from_kmh=290, step_kmh=10, fine_step_kmh=5.0, dwell=2.0, up_dwell=2.0,
+              window=1.0, first_dwell=4.0)
+    keep = tmp_path / "kept"
+    na = nonlinear_analysis(**kw, keep_dir=keep)
+    assert na.runs["down"] == (0, 3) and na.runs["up"] == (0, 2)
+    again = nonlinear_analysis(**kw, keep_dir=keep)
+    assert again.runs["down"] == (3, 0) and again.runs["up"] == (2, 0)
+    assert again.down.tobytes() == na.down.tobytes() and again.up.tobytes() == na.up.tobytes()
+    before = {p.name: p.read_bytes() for p in keep.iterdir()}
+    with pytest.raises(SettingsMismatch) as err:
+        nonlinear_analysis(**{**kw, "up_dwell": 3.0}, keep_dir=keep)
+    assert set(err.value.differences) == {"up_dwell"} and "up_dwell: 2.0 there, 3.0 now" in str(err.value)
+    assert {p.name: p.read_bytes() for p in keep.iterdir()} == before
+    assert json.loads((keep / KEPT_SETTINGS).read_text())["down_speeds_kmh"] == [300.0, 290.0, 280.0]
+
+
+def test_a_branch_that_fails_partway_keeps_its_finished_speeds_and_the_other_branch_finishes(tmp_path):
+    """A force iteration cut to 5 iterations fails at the first flange impact, some 6 s into the
+    downward branch (its fourth speed, 2 s each): the three speeds before stay kept, the same rows
+    as a continuation through them alone, and the upward branch still runs to its end."""
+    sv = {"maxIterations": 5.0}
+    keep = tmp_path / "kept"
+    with pytest.raises(ContinuationFailed) as err:
+        nonlinear_analysis(300, 250, 290, 10, None, dwell=2.0, up_dwell=2.0, window=1.0, start_values=sv,
+                           keep_dir=keep)
+    e = err.value
+    assert e.sequence == "down" and e.finished == 3 and e.speed_kmh == 270.0 and "maxIterations" in str(e)
+    assert kept_speeds(keep) == {"down": 3, "down_fine": 0, "up": 2, "up_fine": 0}
+    rows, _ = BranchStore(keep, "down").load([300.0, 290.0, 280.0])
+    alone = continuation([300.0, 290.0, 280.0], dwell=2.0, window=1.0, start_values=sv).rows
+    assert rows.tobytes() == alone.tobytes()
+
+
+def _warns_in_a_worker(message: str) -> str:
+    warnings.warn(message, RuntimeWarning)
+    return "done"
+
+
+def test_a_warning_in_a_branch_worker_reaches_the_parent_as_one_line(capfd):
+    """A branch worker does not print its warnings (with a source line, in a display the caller
+    does not control): they come back with the result and are raised again in the parent, after
+    the branch's name, where the command line shows them as one 'warning:' line."""
+    with branch_pool(1) as pool:
+        result, caught, error = pool.apply_async(in_worker, (_warns_in_a_worker, "the window holds a transient")).get()
+    assert (result, error) == ("done", None) and caught == [(RuntimeWarning, "the window holds a transient")]
+    assert "warn" not in capfd.readouterr().err        # nothing printed by the worker
+    with pytest.warns(RuntimeWarning, match=r"^continuation down: the window holds a transient$"):
+        rewarn("continuation down", caught)
+
+
+def _sigint_as_a_terminal_gives_it() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="signals a child process")
+def test_stability_interrupted_by_sigint_keeps_its_finished_speeds_and_the_rerun_runs_only_the_rest(tmp_path):
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ROOT / "python")] + ([os.environ["PYTHONPATH"]]
+                                                                             if os.environ.get("PYTHONPATH") else [])))
+    out = tmp_path / "st"
+    argv = [sys.executable, "-m", "railfmu", "stability", "--nonlinear", "--top", "300", "--bottom", "240",
+            "--up-from", "300", "--step", "10", "--fine-step", "0", "--dwell", "10", "--up-dwell", "10",
+            "--out", str(out)]
+    p = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         stdin=subprocess.DEVNULL, preexec_fn=_sigint_as_a_terminal_gives_it)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and p.poll() is None and not (out / "continuation_kept" / "down.001.npz").exists():
+        time.sleep(0.02)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
+    assert len(lines) == 1 and "Traceback" not in err and "run the same command to resume" in lines[0], err
+    kept = kept_speeds(out / "continuation_kept")["down"]
+    assert 2 <= kept < 7 and f"down {kept}" in lines[0]
+    r = subprocess.run(argv, env=env, capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert f"down {kept} speed(s) kept, {7 - kept} run now" in r.stdout
+    assert len(read_csv_rows(out / "continuation_down.csv")) == 7
+
+
+def read_csv_rows(path: Path) -> list[str]:
+    return path.read_text().splitlines()[1:]
