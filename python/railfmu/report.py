@@ -23,7 +23,8 @@ import numpy as np
 
 from .analyses.classify import (DECAY_FRACTION, DECAY_R2, MAX_PERIOD, SECTION_SPREAD, TRANSIENT_FRACTION, VEHICLE_FLOOR,
                                 poincare_section)
-from .analyses.continuation import Kick, NonlinearCritical, branch_job, branch_pool, branch_settings, nonlinear_critical
+from .analyses.continuation import (Kick, NonlinearCritical, branch_job, branch_pool, branch_settings, in_worker,
+                                   nonlinear_critical, worker_result)
 from .analyses.linear import LinearCritical, ModeGrowth, damping_curve, linear_critical_speed, mode_growth, track_mode
 from .analyses.metrics import EN_BAND_HZ, EN_STEP_M, EN_WINDOW_M, HUNTING_FRACTION, HUNTING_TAIL
 from .analyses.sweep import make_cases, sweep
@@ -483,9 +484,10 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
     check = dict(settings, dwell=2 * float(dwell), first_dwell=2 * float(dwell))
     t0 = time.perf_counter()
     with branch_pool(2) as pool:          # its workers are ended at once on an interruption or an error
-        jobs = {"down": pool.apply_async(branch_job, ("down", down_speeds, settings)),
-                "up": pool.apply_async(branch_job, ("up", up_speeds, settings)),
-                "down_check": pool.apply_async(branch_job, ("down", down_speeds, check))}
+        # in_worker: the branches' warnings come back to be shown here, as the command line shows them
+        jobs = {"down": pool.apply_async(in_worker, (branch_job, "down", down_speeds, settings)),
+                "up": pool.apply_async(in_worker, (branch_job, "up", up_speeds, settings)),
+                "down_check": pool.apply_async(in_worker, (branch_job, "down", down_speeds, check))}
         # 3. the sweep
         t1 = time.perf_counter()
         before = resumed_cases(out / "sweep")
@@ -508,7 +510,8 @@ def make_report(out: Path | str, duration: float = 180.0, speeds_kmh: Sequence[f
                             fmu=path, progress=False) for s in HISTORY_SPEEDS}
         timing["time histories"] = time.perf_counter() - t1
         log("continuations ...")
-        down, up, down_check = jobs["down"].get(), jobs["up"].get(), jobs["down_check"].get()
+        down, up, down_check = (worker_result(f"continuation {name}", jobs[name].get())
+                                for name in ("down", "up", "down_check"))
         timing["continuations (in parallel with the above)"] = time.perf_counter() - t0
     for name, br in (("continuation_down.csv", down), ("continuation_up.csv", up),
                      ("continuation_down_2x_dwell.csv", down_check)):

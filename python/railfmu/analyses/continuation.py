@@ -496,6 +496,16 @@ def in_worker(fn: Callable, *args) -> tuple[Any, list, BaseException | None]:
     return result, [(w.category, str(w.message)) for w in caught], error
 
 
+def worker_result(prefix: str, outcome: tuple[Any, list, BaseException | None]):
+    """The result of an in_worker outcome, its warnings raised again first (rewarn, after
+    `prefix`); the exception it returned is raised."""
+    result, caught, error = outcome
+    rewarn(prefix, caught)
+    if error is not None:
+        raise error
+    return result
+
+
 def rewarn(prefix: str, caught: Sequence[tuple]) -> None:
     """Raise again, in the calling process, the warnings in_worker returned, each message after
     `prefix`, so that they show as this process shows warnings (the CLI: one line)."""
