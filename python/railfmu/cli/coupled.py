@@ -112,7 +112,8 @@ def _track_text(args: argparse.Namespace) -> str:
     if getattr(args, "profile", None):
         return f"profile {Path(args.profile).resolve()} sha256 {file_digest(args.profile)}"
     if args.track in ("low", "high"):
-        return f"{args.track} disturbance, seed {one_seed(args) or 1}"
+        seed = one_seed(args)
+        return f"{args.track} disturbance, seed {1 if seed is None else seed}"     # as _track_arg runs it
     return "none"
 
 
