@@ -12,8 +12,8 @@ from pathlib import Path
 from typing import Sequence
 
 from ..analyses.continuation import KEPT_DIR, ContinuationFailed, Kick, kept_speeds, nonlinear_analysis
-from ..analyses.resume import SettingsMismatch
 from ..analyses.linear import linear_critical_speed
+from ..analyses.resume import SettingsMismatch
 from ..analyses.sweep import sweep
 from ..analyses.sweep_table import CSV_NAME, write_table
 from ..report import EarlierResults, make_report, wheelsets_text
@@ -137,7 +137,8 @@ def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
         raise UsageError(_other_settings(out, exc)) from None
     except ContinuationFailed as exc:
         head, _, log = str(exc).partition("\n")
-        print(f"error: {head}; {_kept_text(keep)}" + (f"\n{log}" if log else ""), file=sys.stderr)
+        print(f"error: {head}; {_kept_text(keep) if keep is not None else 'nothing kept (no --out)'}"
+              + (f"\n{log}" if log else ""), file=sys.stderr)
         return 2
     except KeyboardInterrupt as exc:
         for sig in (signal.SIGINT, signal.SIGTERM):  # the command is ending: a further signal must not cut it short
@@ -181,8 +182,11 @@ def _other_settings(out: Path | None, exc: SettingsMismatch) -> str:
     """The usage error of a rerun into a folder whose kept speeds have other settings."""
     if not exc.differences:
         return f"--out {out}: {exc}"
+    diff = dict(exc.differences)
+    if "dwell" in diff:
+        diff.pop("first_dwell", None)        # the same option: named once
     return (f"--out {out} holds continuation speeds run with other settings ("
-            + "; ".join(f"{KEPT_SETTING_FLAGS.get(k, k)}: {a!r} there, {b!r} now" for k, (a, b) in exc.differences.items())
+            + "; ".join(f"{KEPT_SETTING_FLAGS.get(k, k)}: {a!r} there, {b!r} now" for k, (a, b) in diff.items())
             + "): give another --out, or remove that folder to start again")
 
 
