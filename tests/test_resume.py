@@ -269,3 +269,38 @@ def test_stability_interrupted_by_sigint_keeps_its_finished_speeds_and_the_rerun
 
 def read_csv_rows(path: Path) -> list[str]:
     return path.read_text().splitlines()[1:]
+
+
+STABILITY = ["stability", "--nonlinear", "--top", "250", "--bottom", "240", "--up-from", "250", "--step", "10",
+             "--fine-step", "0", "--dwell", "10", "--up-dwell", "10"]
+
+
+def test_a_stability_rerun_with_other_settings_is_refused_naming_the_option_and_changes_nothing(tmp_path, capsys):
+    out = tmp_path / "st"
+    assert main([*STABILITY, "--out", str(out)]) == 0
+    capsys.readouterr()
+    keep = out / "continuation_kept"
+    before = {p.name: p.read_bytes() for p in keep.iterdir()}
+    assert main([*STABILITY, "--dwell", "11", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
+    assert len(lines) == 1 and "Traceback" not in err, err
+    assert lines[0].count("--dwell: 10.0 there, 11.0 now") == 1 and "--up-dwell" not in lines[0]
+    assert {p.name: p.read_bytes() for p in keep.iterdir()} == before
+
+
+def test_a_continuation_that_fails_partway_says_in_one_error_line_what_it_kept(tmp_path, capsys):
+    """From a start 3e-5 rad/s in yaw, hunting reaches the flanges some 13 s in, in the second
+    speed (10 s each), where a force iteration cut to 5 iterations does not converge: the first
+    speed is kept, and the error line says so."""
+    out = tmp_path / "st"
+    argv = ["stability", "--nonlinear", "--top", "300", "--bottom", "280", "--up-from", "300", "--step", "10",
+            "--fine-step", "0", "--dwell", "10", "--up-dwell", "10", "--set", "maxIterations=5",
+            "--set", "qd_start[23]=3e-5", "--out", str(out)]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
+    assert len(lines) == 1 and "Traceback" not in err, err
+    assert "the down continuation failed at 290 km/h, after 1 of 3 speeds" in lines[0] and "down 1" in lines[0]
+    assert kept_speeds(out / "continuation_kept")["down"] == 1
+    assert "maxIterations" in err           # the FMU's log, indented below the error line
