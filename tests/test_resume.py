@@ -304,3 +304,44 @@ def test_a_continuation_that_fails_partway_says_in_one_error_line_what_it_kept(t
     assert "the down continuation failed at 290 km/h, after 1 of 3 speeds" in lines[0] and "down 1" in lines[0]
     assert kept_speeds(out / "continuation_kept")["down"] == 1
     assert "maxIterations" in err           # the FMU's log, indented below the error line
+
+
+def test_a_resonance_curve_whose_crossing_fails_names_its_speed_and_keeps_the_others(tmp_path, capsys):
+    """A force iteration cut to 5 iterations fails at the first flange impact on the high
+    disturbance track at 300 km/h (some 0.8 s in), not at 100 or 200 km/h: those two stay kept."""
+    out = tmp_path / "curve"
+    argv = ["bridge", "--vehicles", "1", "--speeds", "100:300:100", "--track", "high", "--set", "maxIterations=5",
+            "--no-progress", "--out", str(out)]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
+    assert len(lines) == 1 and "Traceback" not in err, err
+    assert "the crossing at 300 km/h failed" in lines[0] and "the 2 crossing(s) finished are kept" in lines[0]
+    assert sorted(CrossingLog(out, json.loads((out / RESONANCE_SETTINGS).read_text())).done) == [100.0, 200.0]
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="signals a child process")
+def test_a_resonance_curve_interrupted_by_sigint_keeps_its_crossings_and_the_rerun_runs_only_the_rest(tmp_path):
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ROOT / "python")] + ([os.environ["PYTHONPATH"]]
+                                                                             if os.environ.get("PYTHONPATH") else [])))
+    out = tmp_path / "curve"
+    argv = [sys.executable, "-m", "railfmu", "bridge", "--vehicles", "1", "--speeds", "200:260:5", "--refine", "10",
+            "--no-progress", "--out", str(out)]
+    p = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         stdin=subprocess.DEVNULL, preexec_fn=_sigint_as_a_terminal_gives_it)
+    csv = out / RESONANCE_CSV
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and p.poll() is None and not (csv.exists() and
+                                                                     len(csv.read_text().splitlines()) >= 3):
+        time.sleep(0.01)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
+    assert len(lines) == 1 and "Traceback" not in err and "run the same command to resume" in lines[0], err
+    kept = len(csv.read_text().splitlines()) - 1
+    assert kept >= 2 and f"the {kept} crossing(s) finished are kept" in lines[0]
+    r = subprocess.run(argv, env=env, capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=300)
+    assert r.returncode == 0, r.stderr
+    total = len(csv.read_text().splitlines()) - 1
+    assert kept < total and f"crossings: {total - kept} run now, {kept} reused" in r.stdout, r.stdout

@@ -13,7 +13,7 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
-from ..core.errors import ParameterError
+from ..core.errors import ParameterError, SimulationError
 from ..core.fmu import WHEELSETS, fmu_path
 from ..core.results import CSV_FORMAT
 from ..core.validation import positive
@@ -34,6 +34,25 @@ EN_MIN_CUTOFF_HZ = 30.0
 #: the measured effect of H)
 STEPS_PER_MODE_PERIOD = 10
 STEPS_PER_AXLE_PASSAGE = 10
+
+
+class CrossingFailed(SimulationError):
+    """A crossing of a resonance curve failed (an FMU refused a step): ``speed_kmh`` is its speed;
+    status, time, log and partial are the failure's (SimulationError)."""
+
+    def __init__(self, message: str, speed_kmh: float = math.nan, cause: SimulationError | None = None):
+        super().__init__(message, cause.status if cause else "failed", cause.time if cause else None,
+                         cause.log if cause else ())
+        self.speed_kmh = float(speed_kmh)
+        self.partial = cause.partial if cause else None
+
+
+def _run_crossing(crossing: Callable[[float], tuple], speed_kmh: float) -> tuple:
+    """crossing(speed_kmh), a failure raised as CrossingFailed naming the speed."""
+    try:
+        return crossing(speed_kmh)
+    except SimulationError as exc:
+        raise CrossingFailed(f"the crossing at {speed_kmh:g} km/h failed: {exc}", speed_kmh, exc) from exc
 
 
 class CoarseStepWarning(UserWarning):
@@ -140,7 +159,7 @@ def resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], duration: floa
         if done is not None and float(s) in done:
             rows.append(tuple(float(x) for x in done[float(s)]))
             continue
-        rows.append(crossing(float(s)))
+        rows.append(_run_crossing(crossing, float(s)))
         if csv is not None:     # each speed as it finishes: an interruption keeps what was computed
             with open(csv, "a") as f:
                 f.write(",".join([CSV_FORMAT] * len(CURVE_DTYPE)) % tuple(float(x) for x in rows[-1]) + "\n")
@@ -267,7 +286,7 @@ def refined_resonance_curve(n_vehicles: int, speeds_kmh: Sequence[float], durati
             row = known[s]
             reused += 1
         else:
-            row = crossing(s)
+            row = _run_crossing(crossing, s)
             known[s] = row
             if on_speed is not None:
                 on_speed(row)
@@ -397,6 +416,12 @@ class CrossingLog:
             f.flush()
             os.fsync(f.fileno())
         self.done[float(row[0])] = tuple(float(x) for x in row)
+
+    def count(self) -> int:
+        """How many crossings the file holds whole (what a rerun takes up), read from the file
+        itself: after an interruption, the truth whatever moment it came at."""
+        text = self.csv.read_text() if self.csv.exists() else ""
+        return max(text.count("\n") - 1, 0)
 
     def write_curve(self, points: np.ndarray) -> Path:
         """Replace the log by the finished curve's points (sorted by speed, with the `refined`

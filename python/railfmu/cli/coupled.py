@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import signal
 import sys
 from pathlib import Path
 
@@ -25,7 +26,7 @@ from ..cosim.master import Master
 from ..cosim.ssp import write_ssp
 from ..cosim.trains import VEHICLE_SPACING, CosimResult, TrackSpec, cosimulate, truck_centre_offset, vehicle_name
 from ..plots import plot_bridge, plot_resonance, plot_track, plot_wheels
-from .common import (SPEED_IS_AN_OPTION, UsageError, add_progress, add_seeds, add_speed_range, json_text, non_negative,
+from .common import (SPEED_IS_AN_OPTION, Terminated, UsageError, add_progress, add_seeds, add_speed_range, json_text, non_negative,
                      one_seed, output_dir, output_file, parse_set, print_safety, progress_on, set_text, speed_kmh,
                      speed_range)
 
@@ -164,9 +165,21 @@ def cmd_bridge(args: argparse.Namespace) -> int:
                       f"{row[2] * 1e3:6.3f} mm", flush=True)
             if log.done:
                 print(f"reusing the {len(log.done)} crossing(s) kept in {log.csv}", flush=True)
-            curve = refined_resonance_curve(args.vehicles, speeds, args.duration, refine_kmh=args.refine, bridge=bp,
-                                            track_at=track_at, flange_angle=args.flange_angle,
-                                            flange_mu=args.flange_mu, on_speed=show, done=log.done, **common)
+            try:
+                curve = refined_resonance_curve(args.vehicles, speeds, args.duration, refine_kmh=args.refine,
+                                                bridge=bp, track_at=track_at, flange_angle=args.flange_angle,
+                                                flange_mu=args.flange_mu, on_speed=show, done=log.done, **common)
+            except SimulationError as exc:
+                head, _, tail = str(exc).partition("\n")
+                print(f"error: {head}; the {log.count()} crossing(s) finished are kept in "
+                      f"{log.csv}" + (f"\n{tail}" if tail else ""), file=sys.stderr)
+                return 2
+            except KeyboardInterrupt as exc:
+                for sig in (signal.SIGINT, signal.SIGTERM):  # the command is ending: no further signal cuts it short
+                    signal.signal(sig, signal.SIG_IGN)
+                print(f"\nerror: interrupted; the {log.count()} crossing(s) finished are kept in {log.csv}: run the "
+                      "same command to resume", file=sys.stderr)
+                return 128 + (signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT)
             arr = curve.points
             csv = log.write_curve(arr)             # then the whole curve, sorted by speed, with its refined flag
             fig = plot_resonance(arr["speed_kmh"], arr["peak_acceleration"],
