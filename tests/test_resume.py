@@ -23,7 +23,7 @@ from railfmu.analyses.bridge import (CURVE_DTYPE, RESONANCE_CSV, RESONANCE_SETTI
 from railfmu.analyses.continuation import (KEPT_SETTINGS, BranchStore, ContinuationFailed, Kick, branch_job,
                                            branch_pool, branch_settings, continuation, in_worker, kept_speeds,
                                            nonlinear_analysis, rewarn)
-from railfmu.analyses.resume import SettingsMismatch
+from railfmu.analyses.resume import SettingsMismatch, remove_tmp_files
 from railfmu.cli import main
 from railfmu.core.fmu import resolve
 from railfmu.core.results import read_csv
@@ -179,11 +179,14 @@ def test_a_stray_temporary_file_and_a_state_of_another_path_are_not_taken(tmp_pa
     """A kill during a write leaves a temporary file, never a half-written state; a kept speed
     that is not the one the branch has at that place (another path of speeds) runs again."""
     branch_job("down", DOWN[:2], down_settings, str(tmp_path))
-    (tmp_path / ".down.002.npz.123.tmp").write_bytes(b"cut short")
+    (tmp_path / ".down.002.npz.123.railfmu.tmp").write_bytes(b"cut short")
     store = BranchStore(tmp_path, "down")
     rows, states = store.load([300.0, 210.0, 120.0])
     assert len(rows) == 1 and store.reused == 1 and not (tmp_path / "down.001.npz").exists()
     assert rows.tobytes() == whole_down[:1].tobytes() and len(states) == 1
+    (tmp_path / ".notes.tmp").write_text("a user's file")
+    remove_tmp_files(tmp_path)          # as a rerun does before it runs: its own temporary files only
+    assert sorted(p.name for p in tmp_path.glob(".*")) == [".notes.tmp"]
 
 
 def test_nonlinear_analysis_rerun_takes_every_kept_speed_and_refuses_other_settings(tmp_path):

@@ -14,14 +14,14 @@ from typing import Any, Mapping
 
 from ..core.errors import ParameterError
 
-#: the suffix of the temporary files atomic_write leaves behind when it is killed mid-write
-TMP_SUFFIX = ".tmp"
+#: the end of the names of atomic_write's temporary files (a kill mid-write leaves one behind)
+TMP_SUFFIX = ".railfmu.tmp"
 
 
 def atomic_write(path: Path | str, data: bytes) -> Path:
     """Write `data` to `path` whole or not at all: into a temporary file in the same folder,
     synced, then renamed over `path` (a kill at any moment leaves the old file or the new one,
-    and at worst a stray temporary file, which tmp_files lists)."""
+    and at worst a stray temporary file, which remove_tmp_files removes)."""
     path = Path(path)
     tmp = path.with_name(f".{path.name}.{os.getpid()}{TMP_SUFFIX}")
     with open(tmp, "wb") as f:
@@ -33,7 +33,8 @@ def atomic_write(path: Path | str, data: bytes) -> Path:
 
 
 def remove_tmp_files(folder: Path | str) -> None:
-    """Remove the temporary files that atomic_write calls killed mid-write left in `folder`."""
+    """Remove the temporary files that atomic_write calls killed mid-write left in `folder` (only
+    those: their names end in TMP_SUFFIX)."""
     for p in Path(folder).glob(f".*{TMP_SUFFIX}"):
         try:
             p.unlink()
