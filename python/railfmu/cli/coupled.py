@@ -370,7 +370,8 @@ def add_cosim_commands(sub) -> None:
                    help="with a speed range: refine each local maximum to this speed step [km/h]")
     b.add_argument("--deck", choices=tuple(DECK_LIMITS), default="ballasted",
                    help="track on the deck, for the deck-acceleration limit")
-    b.add_argument("--out", default="bridge_run", help="output folder")
+    b.add_argument("--out", default="bridge_run",
+                   help="output folder (with a speed range, a rerun with the same settings resumes its crossings)")
     _common(b, 8)
     b.set_defaults(func=cmd_bridge)
 

@@ -259,7 +259,9 @@ def add_stability_commands(sub) -> None:
     t.add_argument("--dwell", type=positive(float), default=60.0, help="time per speed, downward [s] (default 60)")
     t.add_argument("--up-dwell", type=positive(float), default=120.0, help="time per speed, upward [s] (default 120)")
     t.add_argument("--kick", type=positive(float), default=2e-4, help="upward disturbance: rail misalignment [m] (default 2e-4)")
-    t.add_argument("--out", default=None, help="folder for the continuation CSVs (with --nonlinear)")
+    t.add_argument("--out", default=None,
+                   help="folder for the continuation CSVs and each finished speed's state (with --nonlinear; a "
+                        "rerun with the same settings resumes from them)")
     add_fmi_version(t)
     t.set_defaults(func=cmd_stability)
 
