@@ -246,3 +246,23 @@ def test_library_code_names_no_command_line_option_and_never_exits():
         parse_set(["L"], "--set-bridge")
     with pytest.raises(ValueError, match="--set 'mu=x': 'x' is not a number"):
         parse_set(["mu=x"])
+
+
+#: the most parameters a library function takes by position (self aside); the rest are keyword-only,
+#: so that a call says what each value is
+MAX_POSITIONAL = 6
+
+
+def test_no_library_function_takes_a_long_list_of_positional_arguments():
+    """Beyond a few leading arguments (the speed, the duration, the output folder ...) every
+    parameter of a function or method is keyword-only: a call such as
+    ``sweep(speeds, out, duration=60.0, workers=2)`` cannot mix up two numbers by their order."""
+    bad = []
+    for m, path in modules().items():
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                args = node.args.posonlyargs + node.args.args
+                n = len(args) - (1 if args and args[0].arg in ("self", "cls") else 0)
+                if n > MAX_POSITIONAL:
+                    bad.append(f"{m}:{node.lineno} {node.name}: {n} positional parameters")
+    assert not bad, "\n".join(bad)

@@ -144,8 +144,10 @@ def test_continuation_with_fmi_version_3_equals_fmi_version_2_bit_for_bit(vehicl
     d = continuation([270.0], **kw, start_state=b.states[-1], fmu=vehicle3)
     assert same_bits(c.rows, d.rows) and c.rows["t_end_s"][0] == pytest.approx(2.5)
     # a branch as the report and `stability --nonlinear` run it (in a worker: plain settings)
-    s2 = branch_settings(0.5, 0.5, 0.5, 0.01, {}, fmu_path(), None, Kick())
-    s3 = branch_settings(0.5, 0.5, 0.5, 0.01, {}, vehicle3, None, Kick())
+    s2 = branch_settings(dwell=0.5, up_dwell=0.5, window=0.5, output_interval=0.01, start_values={}, fmu=fmu_path(),
+                         fine_step_kmh=None, kick=Kick())
+    s3 = branch_settings(dwell=0.5, up_dwell=0.5, window=0.5, output_interval=0.01, start_values={}, fmu=vehicle3,
+                         fine_step_kmh=None, kick=Kick())
     assert (s2["fmi_version"], s3["fmi_version"]) == ("2.0", "3.0")
     assert same_bits(branch_job("up", [250.0, 260.0], s2), branch_job("up", [250.0, 260.0], s3))
 

@@ -145,7 +145,8 @@ DOWN = [300.0, 200.0, 120.0, 60.0]
 
 @pytest.fixture(scope="module")
 def down_settings() -> dict:
-    return branch_settings(2.0, 2.0, 1.0, 0.01, {}, resolve(None), 5.0, Kick(), 15.0)
+    return branch_settings(dwell=2.0, up_dwell=2.0, window=1.0, output_interval=0.01, start_values={}, fmu=resolve(None),
+                           fine_step_kmh=5.0, kick=Kick(), first_dwell=15.0)
 
 
 @pytest.fixture(scope="module")
@@ -213,7 +214,7 @@ def test_a_branch_that_fails_partway_keeps_its_finished_speeds_and_the_other_bra
     sv = {"maxIterations": 5.0}
     keep = tmp_path / "kept"
     with pytest.raises(ContinuationFailed) as err:
-        nonlinear_analysis(300, 250, 290, 10, None, dwell=2.0, up_dwell=2.0, window=1.0, start_values=sv,
+        nonlinear_analysis(top_kmh=300, bottom_kmh=250, up_from_kmh=290, step_kmh=10, fine_step_kmh=None, dwell=2.0, up_dwell=2.0, window=1.0, start_values=sv,
                            keep_dir=keep)
     e = err.value
     assert e.sequence == "down" and e.finished == 3 and e.speed_kmh == 270.0 and "maxIterations" in str(e)

@@ -477,7 +477,8 @@ def make_report(out: Path | str, *, duration: float = 180.0, speeds_kmh: Sequenc
 
     # 2. the nonlinear continuations run in the background while the sweep runs
     kick = Kick()
-    settings = branch_settings(dwell, up_dwell, 10.0, 0.01, sv, path, fine_step_kmh, kick)
+    settings = branch_settings(dwell=dwell, up_dwell=up_dwell, window=10.0, output_interval=0.01, start_values=sv, fmu=path,
+                               fine_step_kmh=fine_step_kmh, kick=kick)
     top = max(speeds)
     down_speeds = speed_grid(top, bottom_kmh, step_kmh)
     up_speeds = speed_grid(top, min(speeds), step_kmh)[::-1]

@@ -66,12 +66,12 @@ class Branch:
 
 
 
-def continuation(speeds_kmh: Sequence[float], dwell: float = 60.0, first_dwell: float | None = None,
+def continuation(speeds_kmh: Sequence[float], *, dwell: float = 60.0, first_dwell: float | None = None,
                  window: float = 10.0, output_interval: float = 0.01,
                  start_values: Mapping[str, float] | None = None, kick: Kick | None = None,
                  start_state: tuple[float, bytes] | None = None, fmu: Path | str | None = None,
                  progress: bool = False, series: bool = False, states: bool = False,
-                 on_speed: Callable[[dict], None] | None = None, *, fmi_version: int | str | None = None,
+                 on_speed: Callable[[dict], None] | None = None, fmi_version: int | str | None = None,
                  on_state: Callable[[np.ndarray, tuple[float, bytes]], None] | None = None) -> Branch:
     """Run one FMU instance through `speeds_kmh` in the given order, keeping its state from one
     speed to the next (the tunable ``v`` is changed between communication steps).
@@ -308,9 +308,9 @@ class NonlinearAnalysis:
 
 
 
-def branch_settings(dwell: float, up_dwell: float, window: float, output_interval: float,
+def branch_settings(*, dwell: float, up_dwell: float, window: float, output_interval: float,
                     start_values: Mapping[str, float] | None, fmu: Path | str, fine_step_kmh: float | None,
-                    kick: Kick, first_dwell: float | None = None, *, fmi_version: int | str | None = None) -> dict:
+                    kick: Kick, first_dwell: float | None = None, fmi_version: int | str | None = None) -> dict:
     """The settings of branch_job (plain types, for another process): dwell and up_dwell (s per
     speed, downward and upward), first_dwell (s, at the top speed; default dwell), window,
     output_interval (s), parameter overrides (SI), the FMU, the refinement step (km/h, None or 0:
@@ -537,12 +537,12 @@ def branch_pool(processes: int = 2) -> Iterator[multiprocessing.pool.Pool]:
     pool.join()
 
 
-def nonlinear_analysis(top_kmh: float = 300.0, bottom_kmh: float = 60.0, up_from_kmh: float = 160.0,
+def nonlinear_analysis(*, top_kmh: float = 300.0, bottom_kmh: float = 60.0, up_from_kmh: float = 160.0,
                        step_kmh: float = 10.0, fine_step_kmh: float | None = 2.0, dwell: float = 60.0,
                        first_dwell: float | None = None, up_dwell: float = 120.0, window: float = 10.0,
                        output_interval: float = 0.01, start_values: Mapping[str, float] | None = None,
                        kick: Kick | None = None, fmu: Path | str | None = None, parallel: bool = True,
-                       progress: bool = False, *, fmi_version: int | str | None = None,
+                       progress: bool = False, fmi_version: int | str | None = None,
                        keep_dir: Path | str | None = None) -> NonlinearAnalysis:
     """Downward continuation top_kmh -> bottom_kmh and upward continuation up_from_kmh -> top_kmh
     in steps of step_kmh (km/h), dwell / up_dwell s per speed, the boundaries refined at
@@ -563,8 +563,9 @@ def nonlinear_analysis(top_kmh: float = 300.0, bottom_kmh: float = 60.0, up_from
     down_speeds = speed_grid(top_kmh, bottom_kmh, step_kmh)
     up_speeds = speed_grid(top_kmh, up_from_kmh, step_kmh)[::-1]
     kick = kick or Kick()
-    settings = branch_settings(dwell, up_dwell, window, output_interval, start_values, path, fine_step_kmh, kick,
-                               first_dwell, fmi_version=version)
+    settings = branch_settings(dwell=dwell, up_dwell=up_dwell, window=window, output_interval=output_interval,
+                               start_values=start_values, fmu=path, fine_step_kmh=fine_step_kmh, kick=kick,
+                               first_dwell=first_dwell, fmi_version=version)
     settings.update(top_kmh=float(top_kmh), bottom_kmh=float(bottom_kmh), up_from_kmh=float(up_from_kmh),
                     step_kmh=float(step_kmh))
     keep = None
