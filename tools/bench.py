@@ -623,14 +623,17 @@ def master_loops(repeat: int, sizes=(1, 4, 16)) -> dict:
             # the stepping alone: a full run less a run of the first quarter, so that the setup
             # (instantiation, loading, freeing; its cost scatters by milliseconds) cancels
             short = round(stop / 4 / H) * H
+            # a small train's run is a few ms of CPU, which a page fault or a collection moves by
+            # a tenth: more repeats for it, so that the best of them is the run's own cost
+            reps = repeat * max(1, 8 // n)
             for method in ("gauss-seidel", "jacobi"):
                 for loop in ("python", "compiled"):
                     def run(duration: float, loop=loop, method=method):
                         comps, conns, _ = build_system(n, SPEED / KMH, bridge=True)
                         m = Master(comps, conns, H=H, method=method, loop=loop, record=record)
                         results[loop, method] = m.run(duration)
-                    head = cpu_of(lambda: run(short), repeat)
-                    total = cpu_of(lambda: run(stop), repeat)
+                    head = cpu_of(lambda: run(short), reps)
+                    total = cpu_of(lambda: run(stop), reps)
                     row[f"{loop}_{method}_ms_per_s"] = 1e3 * total / stop
                     row[f"{loop}_{method}_stepping_ms_per_s"] = 1e3 * (total - head) / (stop - short)
                     if loop == "compiled" and method == "gauss-seidel":   # what is left of the full run
@@ -647,7 +650,7 @@ def master_loops(repeat: int, sizes=(1, 4, 16)) -> dict:
                     ex.simulate_until(int(round(stop * 1e9)))
                     return time.process_time() - t0
                 libcosim()
-                row["libcosim_jacobi_ms_per_s"] = 1e3 * min(libcosim() for _ in range(repeat)) / (stop - short)
+                row["libcosim_jacobi_ms_per_s"] = 1e3 * min(libcosim() for _ in range(reps)) / (stop - short)
             out[n] = row
             lc = row.get("libcosim_jacobi_ms_per_s", float("nan"))
             st = {k: row[f"{k}_stepping_ms_per_s"] for k in ("python_gauss-seidel", "python_jacobi",
