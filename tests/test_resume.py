@@ -27,6 +27,7 @@ from railfmu.analyses.resume import SettingsMismatch, remove_tmp_files
 from railfmu.cli import main
 from railfmu.core.fmu import resolve
 from railfmu.core.results import read_csv
+from railfmu.report import EarlierResults, make_report
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -349,3 +350,47 @@ def test_a_resonance_curve_interrupted_by_sigint_keeps_its_crossings_and_the_rer
     assert r.returncode == 0, r.stderr
     total = len(csv.read_text().splitlines()) - 1
     assert kept < total and f"crossings: {total - kept} run now, {kept} reused" in r.stdout, r.stdout
+
+
+# ------------------------------------------------------------------------------ the report ----
+
+def test_a_report_resumes_its_continuations_from_the_speeds_it_kept_and_says_so(tmp_path):
+    """The report's three continuations (down, up, down at twice the dwell) keep their speeds as
+    they finish. With some of them lost, as after an interruption, a rerun goes on from the last
+    kept state: its continuation tables are byte-identical to the first run's, and the report
+    says how many speeds it took over. Kept speeds of other settings are refused, unchanged."""
+    out = tmp_path / "rep"
+    kw = dict(duration=12.0, speeds_kmh=[290.0, 300.0], dwell=12.0, up_dwell=12.0, bottom_kmh=280.0,
+              fine_step_kmh=None, workers=1, progress=False)
+    make_report(out, **kw)
+    tables = ("continuation_down.csv", "continuation_up.csv", "continuation_down_2x_dwell.csv")
+    first = {name: (out / name).read_bytes() for name in tables}
+    kept, kept_check = out / "continuation_kept", out / "continuation_kept_2x_dwell"
+    assert kept_speeds(kept) == {"down": 3, "down_fine": 0, "up": 2, "up_fine": 0}
+    assert kept_speeds(kept_check)["down"] == 3
+    # lost: the last two speeds down, the second up, the last of the check
+    for p in (kept / "down.001.npz", kept / "down.002.npz", kept / "up.001.npz", kept_check / "down.002.npz"):
+        p.unlink()
+    (out / "report.md").unlink()
+    make_report(out, **kw)
+    assert {name: (out / name).read_bytes() for name in tables} == first
+    text = (out / "report.md").read_text()
+    assert "except 2 of the 2 sweep speeds" in text and "4 continuation speeds kept by an earlier run" in text
+    assert kept_speeds(kept) == {"down": 3, "down_fine": 0, "up": 2, "up_fine": 0}
+    # what is kept is taken over, not run again: a kept row altered on disk shows in the table
+    with np.load(kept / "down.000.npz") as z:
+        parts = {k: z[k].copy() for k in z.files}
+    parts["row"]["max_abs_q1_mm"] = 123.25
+    np.savez(kept / "down.000.npz", **parts)
+    (out / "report.md").unlink()
+    make_report(out, **kw)
+    down = (out / "continuation_down.csv").read_text().splitlines()
+    assert down[1:] != first["continuation_down.csv"].decode().splitlines()[1:] and "123.25" in down[1]
+    assert down[2:] == first["continuation_down.csv"].decode().splitlines()[2:]
+    # another dwell: the kept speeds are not continued from (the report is gone, so the
+    # continuations' record is what refuses it)
+    (out / "report.md").unlink()
+    record = (kept / KEPT_SETTINGS).read_bytes()
+    with pytest.raises(EarlierResults, match="continuation_kept holds the continuation speeds .*dwell"):
+        make_report(out, **{**kw, "dwell": 14.0})
+    assert (kept / KEPT_SETTINGS).read_bytes() == record and kept_speeds(kept)["down"] == 3

@@ -6,7 +6,9 @@ DIR/sweep/), the downward and upward continuations in speed (and a downward one 
 dwell, to show how much the boundary depends on it), the time histories at 230, 250 and
 270 km/h, and compares the paper's five conclusions with what was measured. Every number in the
 report is computed in the run that writes it, except the sweep speeds a resumed report takes over
-from an earlier run in DIR/sweep/ (same FMU, run length and parameters): the report says which.
+from an earlier run in DIR/sweep/ (same FMU, run length and parameters) and the continuation
+speeds it kept in DIR/continuation_kept*/ (same settings), from whose end states the continuations
+go on: the report says which.
 """
 from __future__ import annotations
 
@@ -23,8 +25,10 @@ import numpy as np
 
 from .analyses.classify import (DECAY_FRACTION, DECAY_R2, MAX_PERIOD, SECTION_SPREAD, TRANSIENT_FRACTION, VEHICLE_FLOOR,
                                 poincare_section)
-from .analyses.continuation import (Kick, NonlinearCritical, branch_job, branch_pool, branch_settings, in_worker,
-                                   nonlinear_critical, worker_result)
+from .analyses.continuation import (KEPT_DIR, KEPT_SETTINGS, Kick, NonlinearCritical, branch_job, branch_pool,
+                                   branch_settings, in_worker, kept_settings, kept_speeds, nonlinear_critical,
+                                   worker_result)
+from .analyses.resume import SettingsMismatch, check_settings, remove_tmp_files
 from .analyses.linear import LinearCritical, ModeGrowth, damping_curve, linear_critical_speed, mode_growth, track_mode
 from .analyses.metrics import EN_BAND_HZ, EN_STEP_M, EN_WINDOW_M, HUNTING_FRACTION, HUNTING_TAIL
 from .analyses.sweep import make_cases, sweep
@@ -417,6 +421,26 @@ def _retire_stale_sweep(d: Path, fmu: Path, duration: float, set_names: Sequence
     d.rename(prev)
 
 
+def _kept_continuations(d: Path, record: Mapping, force: bool) -> str:
+    """The folder where the report's continuations keep each speed as it finishes (BranchStore),
+    so that an interrupted report resumes them from their last kept state; `record` is what
+    KEPT_SETTINGS must say. Kept speeds of other settings are refused (EarlierResults), or with
+    `force` removed, so that a branch never continues from another run's state."""
+    d.mkdir(parents=True, exist_ok=True)
+    try:
+        check_settings(d / KEPT_SETTINGS, record, "continuation speeds")
+    except SettingsMismatch as exc:
+        if not force:
+            raise EarlierResults(f"out: {d} holds the continuation speeds of an earlier report made with other "
+                                 f"settings ({', '.join(exc.differences) or 'unreadable'}); they are kept unless "
+                                 "forced (then removed), or use another output folder") from None
+        shutil.rmtree(d)
+        d.mkdir()
+        check_settings(d / KEPT_SETTINGS, record, "continuation speeds")
+    remove_tmp_files(d)
+    return str(d)
+
+
 def make_report(out: Path | str, *, duration: float = 180.0, speeds_kmh: Sequence[float] = PAPER_SPEEDS,
                 dwell: float = 60.0, up_dwell: float = 120.0, bottom_kmh: float = 60.0, step_kmh: float = 10.0,
                 fine_step_kmh: float = 2.0, workers: int | None = None, scheduler: str | None = None,
@@ -483,12 +507,16 @@ def make_report(out: Path | str, *, duration: float = 180.0, speeds_kmh: Sequenc
     down_speeds = speed_grid(top, bottom_kmh, step_kmh)
     up_speeds = speed_grid(top, min(speeds), step_kmh)[::-1]
     check = dict(settings, dwell=2 * float(dwell), first_dwell=2 * float(dwell))
+    # each branch keeps its speeds as they finish: an interrupted report resumes them
+    keep = _kept_continuations(out / KEPT_DIR, kept_settings(settings, down_speeds, up_speeds), force)
+    keep_check = _kept_continuations(out / f"{KEPT_DIR}_2x_dwell", kept_settings(check, down_speeds, []), force)
+    taken_over = sum(kept_speeds(keep).values()) + sum(kept_speeds(keep_check).values())
     t0 = time.perf_counter()
     with branch_pool(2) as pool:          # its workers are ended at once on an interruption or an error
         # in_worker: the branches' warnings come back to be shown here, as the command line shows them
-        jobs = {"down": pool.apply_async(in_worker, (branch_job, "down", down_speeds, settings)),
-                "up": pool.apply_async(in_worker, (branch_job, "up", up_speeds, settings)),
-                "down_check": pool.apply_async(in_worker, (branch_job, "down", down_speeds, check))}
+        jobs = {"down": pool.apply_async(in_worker, (branch_job, "down", down_speeds, settings, keep)),
+                "up": pool.apply_async(in_worker, (branch_job, "up", up_speeds, settings, keep)),
+                "down_check": pool.apply_async(in_worker, (branch_job, "down", down_speeds, check, keep_check))}
         # 3. the sweep
         t1 = time.perf_counter()
         before = resumed_cases(out / "sweep")
@@ -504,7 +532,8 @@ def make_report(out: Path | str, *, duration: float = 180.0, speeds_kmh: Sequenc
         resumed = [c for c in rows["case"] if c in before]
         resumed_info = dict(cases=len(resumed), total=len(rows),
                             elapsed_s=float(np.nansum([before[c] for c in resumed])) if resumed else 0.0,
-                            recorded=bool(resumed) and all(math.isfinite(before[c]) for c in resumed))
+                            recorded=bool(resumed) and all(math.isfinite(before[c]) for c in resumed),
+                            continuation_speeds=taken_over)
         # 4. time histories at the paper's speeds (the sweep keeps no time series: run again)
         t1 = time.perf_counter()
         runs = {s: simulate(s, duration, 0.01, start_values=sv, outputs=["q[1]", "q[2]", "q[19]", "q[23]"],
@@ -601,12 +630,20 @@ def steadiness_text(hunt: np.ndarray) -> str:
 def resumed_sentence(resumed: Mapping | None) -> str:
     """The report's opening claim about where its numbers come from: all from this run, or all
     but the sweep speeds resumed from an earlier run in the same folder."""
-    if not resumed or not resumed.get("cases"):
+    n = resumed.get("cases", 0) if resumed else 0
+    m = resumed.get("continuation_speeds", 0) if resumed else 0
+    if not n and not m:
         return "Every number below was measured in this run."
-    n, total = resumed["cases"], resumed["total"]
-    return (f"Every number below was measured in this run, except {n} of the {total} sweep speeds: those were "
-            "resumed from an earlier run in the same folder (the same FMU, run length and parameters) "
-            "and taken over, not run again (see the timing table).")
+    parts = []
+    if n:
+        parts.append(f"{n} of the {resumed['total']} sweep speeds: those were resumed from an earlier run in the "
+                     "same folder (the same FMU, run length and parameters) and taken over, not run again (see the "
+                     "timing table)")
+    if m:
+        parts.append(f"{_n(m, 'continuation speed')} kept by an earlier run in the same folder (the same settings), "
+                     "from whose end state the continuations went on (a continuation is deterministic: the rows are "
+                     "those of a run without the break)")
+    return "Every number below was measured in this run, except " + "; and ".join(parts) + "."
 
 
 def timing_table(timing: Mapping[str, float], resumed: Mapping | None) -> str:
