@@ -245,6 +245,22 @@ def test_a_warning_in_a_branch_worker_reaches_the_parent_as_one_line(capfd):
 def _sigint_as_a_terminal_gives_it() -> None:
     signal.signal(signal.SIGINT, signal.SIG_DFL)
 
+def _interrupted(argv: list, env: dict, ready) -> str:
+    """Run the command, interrupt it with SIGINT (as Ctrl-C at a terminal) once ready() holds
+    (or after 120 s), and return its one error line: exit 130, no traceback, and how to resume."""
+    p = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         stdin=subprocess.DEVNULL, preexec_fn=_sigint_as_a_terminal_gives_it)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and p.poll() is None and not ready():
+        time.sleep(0.01)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
+    assert len(lines) == 1 and "Traceback" not in err and "run the same command to resume" in lines[0], err
+    return lines[0]
+
+
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="signals a child process")
 def test_stability_interrupted_by_sigint_keeps_its_finished_speeds_and_the_rerun_runs_only_the_rest(tmp_path):
@@ -254,18 +270,9 @@ def test_stability_interrupted_by_sigint_keeps_its_finished_speeds_and_the_rerun
     argv = [sys.executable, "-m", "railfmu", "stability", "--nonlinear", "--top", "300", "--bottom", "240",
             "--up-from", "300", "--step", "10", "--fine-step", "0", "--dwell", "10", "--up-dwell", "10",
             "--out", str(out)]
-    p = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                         stdin=subprocess.DEVNULL, preexec_fn=_sigint_as_a_terminal_gives_it)
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and p.poll() is None and not (out / "continuation_kept" / "down.001.npz").exists():
-        time.sleep(0.02)
-    p.send_signal(signal.SIGINT)
-    _, err = p.communicate(timeout=60)
-    assert p.returncode == 130, err
-    lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
-    assert len(lines) == 1 and "Traceback" not in err and "run the same command to resume" in lines[0], err
+    line = _interrupted(argv, env, lambda: (out / "continuation_kept" / "down.001.npz").exists())
     kept = kept_speeds(out / "continuation_kept")["down"]
-    assert 2 <= kept < 7 and f"down {kept}" in lines[0]
+    assert 2 <= kept < 7 and f"down {kept}" in line
     r = subprocess.run(argv, env=env, capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=300)
     assert r.returncode == 0, r.stderr
     assert f"down {kept} speed(s) kept, {7 - kept} run now" in r.stdout
@@ -332,20 +339,10 @@ def test_a_resonance_curve_interrupted_by_sigint_keeps_its_crossings_and_the_rer
     out = tmp_path / "curve"
     argv = [sys.executable, "-m", "railfmu", "bridge", "--vehicles", "1", "--speeds", "200:260:5", "--refine", "10",
             "--no-progress", "--out", str(out)]
-    p = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                         stdin=subprocess.DEVNULL, preexec_fn=_sigint_as_a_terminal_gives_it)
     csv = out / RESONANCE_CSV
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and p.poll() is None and not (csv.exists() and
-                                                                     len(csv.read_text().splitlines()) >= 3):
-        time.sleep(0.01)
-    p.send_signal(signal.SIGINT)
-    _, err = p.communicate(timeout=60)
-    assert p.returncode == 130, err
-    lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
-    assert len(lines) == 1 and "Traceback" not in err and "run the same command to resume" in lines[0], err
+    line = _interrupted(argv, env, lambda: csv.exists() and len(csv.read_text().splitlines()) >= 3)
     kept = len(csv.read_text().splitlines()) - 1
-    assert kept >= 2 and f"the {kept} crossing(s) finished are kept" in lines[0]
+    assert kept >= 2 and f"the {kept} crossing(s) finished are kept" in line
     r = subprocess.run(argv, env=env, capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=300)
     assert r.returncode == 0, r.stderr
     total = len(csv.read_text().splitlines()) - 1
