@@ -245,6 +245,7 @@ def test_a_warning_in_a_branch_worker_reaches_the_parent_as_one_line(capfd):
 def _sigint_as_a_terminal_gives_it() -> None:
     signal.signal(signal.SIGINT, signal.SIG_DFL)
 
+
 def _interrupted(argv: list, env: dict, ready) -> str:
     """Run the command, interrupt it with SIGINT (as Ctrl-C at a terminal) once ready() holds
     (or after 120 s), and return its one error line: exit 130, no traceback, and how to resume."""
@@ -259,7 +260,6 @@ def _interrupted(argv: list, env: dict, ready) -> str:
     lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
     assert len(lines) == 1 and "Traceback" not in err and "run the same command to resume" in lines[0], err
     return lines[0]
-
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="signals a child process")
