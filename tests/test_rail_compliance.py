@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -219,6 +220,16 @@ def test_a_lifting_wheel_and_an_overstressed_flange_are_logged_as_warnings(fmu):
     s = run({})
     warn = s.messages("logStatusWarning")
     assert any("shear stress" in m and "tau_max" in m for m in warn), warn[:3]
+    # each overstress warns once and logs its end as the impact ends (an impact lasts
+    # milliseconds), and the next impact warns again: the flags follow every sub-step
+    over = [(float(m.split()[2]), re.search(r"P_h(\d) = .* of wheelset (\d)", m).groups())
+            for m in warn if "shear stress" in m]
+    ends = [(float(m.split()[2]), re.search(r"of wheel (\d) of wheelset (\d)", m).groups())
+            for m in s.messages("logEvents") if "below tau_max again" in m]
+    assert len(over) >= 2, over
+    for t, wheel in over:
+        after = [te for te, w in ends if w == wheel and te > t]
+        assert after and min(after) - t < 0.01, (t, wheel, ends)
     r, a0, h0 = (float(fmu.by_name[n].start) for n in ("r", "a_0", "h_0"))
     assert s.get("maxFlangeForce") > float(fmu.by_name["tau_max"].start) * math.sqrt((2 * r + a0) * a0) * h0
     off = run({"tau_max": 0.0})
