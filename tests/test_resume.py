@@ -273,10 +273,14 @@ def test_stability_interrupted_by_sigint_keeps_its_finished_speeds_and_the_rerun
     line = _interrupted(argv, env, lambda: (out / "continuation_kept" / "down.001.npz").exists())
     kept = kept_speeds(out / "continuation_kept")["down"]
     assert 2 <= kept < 7 and f"down {kept}" in line
+    partial = out / "continuation_down.partial.csv"           # the finished speeds, readable now
+    assert str(partial) in line and len(read_csv_rows(partial)) == kept
+    early = read_csv_rows(partial)
     r = subprocess.run(argv, env=env, capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=300)
     assert r.returncode == 0, r.stderr
     assert f"down {kept} speed(s) kept, {7 - kept} run now" in r.stdout
-    assert len(read_csv_rows(out / "continuation_down.csv")) == 7
+    whole = read_csv_rows(out / "continuation_down.csv")
+    assert len(whole) == 7 and whole[:kept] == early and not partial.exists()
 
 
 def read_csv_rows(path: Path) -> list[str]:
@@ -315,6 +319,8 @@ def test_a_continuation_that_fails_partway_says_in_one_error_line_what_it_kept(t
     assert len(lines) == 1 and "Traceback" not in err, err
     assert "the down continuation failed at 290 km/h, after 1 of 3 speeds" in lines[0] and "down 1" in lines[0]
     assert kept_speeds(out / "continuation_kept")["down"] == 1
+    rows = read_csv_rows(out / "continuation_down.partial.csv")
+    assert len(rows) == 1 and rows[0].startswith("300") and "continuation_down.partial.csv" in lines[0]
     assert "maxIterations" in err           # the FMU's log, indented below the error line
 
 

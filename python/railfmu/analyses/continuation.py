@@ -393,12 +393,34 @@ class BranchStore:
         atomic_write(self._path(i), buf.getvalue())
         self.ran += 1
 
+    def rows(self) -> np.ndarray:
+        """The rows of the speeds kept, from the first on without a gap, in the order they ran
+        (read only: nothing is removed, unlike load)."""
+        rows = []
+        for i in range(self.count()):
+            try:
+                with np.load(self._path(i), allow_pickle=False) as z:
+                    row = z["row"]
+            except (OSError, ValueError, KeyError):
+                break
+            if row.dtype != np.dtype(row_dtype()):
+                break
+            rows.append(row)
+        return np.concatenate(rows) if rows else np.zeros(0, dtype=row_dtype())
+
     def count(self) -> int:
         """How many speeds are kept, from the first on without a gap (what a rerun takes up)."""
         n = 0
         while self._path(n).exists():
             n += 1
         return n
+
+
+def kept_rows(folder: Path | str, direction: str) -> np.ndarray:
+    """The rows a branch ('down' or 'up') kept in a nonlinear analysis's keep_dir, its coarse
+    speeds and then its refinement, in the order they ran (for what an interrupted or failed
+    analysis leaves readable)."""
+    return np.concatenate([BranchStore(folder, direction).rows(), BranchStore(folder, f"{direction}_fine").rows()])
 
 
 def kept_speeds(folder: Path | str) -> dict[str, int]:

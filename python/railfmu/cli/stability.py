@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 from typing import Sequence
 
-from ..analyses.continuation import KEPT_DIR, ContinuationFailed, Kick, kept_speeds, nonlinear_analysis
+from ..analyses.continuation import KEPT_DIR, ContinuationFailed, Kick, kept_rows, kept_speeds, nonlinear_analysis
 from ..analyses.linear import linear_critical_speed
 from ..analyses.resume import SettingsMismatch
 from ..analyses.sweep import sweep
@@ -154,6 +154,8 @@ def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
     if out is not None:                     # written first: what follows only prints
         write_table(out / "continuation_down.csv", na.down)
         write_table(out / "continuation_up.csv", na.up)
+        for d in ("down", "up"):            # the whole tables replace an earlier run's partial ones
+            (out / PARTIAL_CSV.format(d)).unlink(missing_ok=True)
     for name, rows in (("down", na.down), ("up", na.up)):
         print(f"\ncontinuation {name}: {'speed km/h':>10} {'hunting':>8} {'max|q1| mm':>10} {'max|u| mm':>10} {'flange':>10}")
         for r in rows:
@@ -190,12 +192,23 @@ def _other_settings(out: Path | None, exc: SettingsMismatch) -> str:
             + "): give another --out, or remove that folder to start again")
 
 
+#: the tables of the speeds an interrupted or failed continuation finished (the whole tables replace them)
+PARTIAL_CSV = "continuation_{}.partial.csv"
+
+
 def _kept_text(keep: Path) -> str:
-    """What the continuations kept in `keep`, for an error line: 'kept down 3, up 2 speeds in DIR'."""
+    """What the continuations kept in `keep`, for an error line: 'kept down 3, up 2 speeds in DIR',
+    and the tables of those speeds written next to it (PARTIAL_CSV), readable before a rerun."""
     n = kept_speeds(keep)
     parts = [f"{name} {k}" for name, k in n.items() if k]
-    return (f"kept the finished speeds ({', '.join(parts)}) in {keep}" if parts
-            else f"no speed was finished (nothing kept in {keep})")
+    if not parts:
+        return f"no speed was finished (nothing kept in {keep})"
+    tables = []
+    for d in ("down", "up"):
+        rows = kept_rows(keep, d)
+        if len(rows):
+            tables.append(str(write_table(keep.parent / PARTIAL_CSV.format(d), rows)))
+    return f"kept the finished speeds ({', '.join(parts)}) in {keep}, their rows in {', '.join(tables)}"
 
 
 def cmd_report(args: argparse.Namespace) -> int:
