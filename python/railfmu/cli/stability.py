@@ -137,13 +137,13 @@ def _stability(args: argparse.Namespace, sv: dict, out: Path | None) -> int:
         raise UsageError(_other_settings(out, exc)) from None
     except ContinuationFailed as exc:
         head, _, log = str(exc).partition("\n")
-        print(f"error: {head}; {_kept_text(keep) if keep is not None else 'nothing kept (no --out)'}"
+        print(f"error: {head}; {_write_kept(keep) if keep is not None else 'nothing kept (no --out)'}"
               + (f"\n{log}" if log else ""), file=sys.stderr)
         return 2
     except KeyboardInterrupt as exc:
         for sig in (signal.SIGINT, signal.SIGTERM):  # the command is ending: a further signal must not cut it short
             signal.signal(sig, signal.SIG_IGN)
-        print(f"\nerror: interrupted; {_kept_text(keep) if keep is not None else 'nothing kept (no --out)'}"
+        print(f"\nerror: interrupted; {_write_kept(keep) if keep is not None else 'nothing kept (no --out)'}"
               + ("; run the same command to resume" if keep is not None else ""), file=sys.stderr)
         return 128 + (signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT)
     if keep is not None:
@@ -196,9 +196,10 @@ def _other_settings(out: Path | None, exc: SettingsMismatch) -> str:
 PARTIAL_CSV = "continuation_{}.partial.csv"
 
 
-def _kept_text(keep: Path) -> str:
-    """What the continuations kept in `keep`, for an error line: 'kept down 3, up 2 speeds in DIR',
-    and the tables of those speeds written next to it (PARTIAL_CSV), readable before a rerun."""
+def _write_kept(keep: Path) -> str:
+    """Write the tables of the speeds the continuations kept in `keep` next to it (PARTIAL_CSV),
+    readable before a rerun, and say what was kept, for an error line: 'kept the finished speeds
+    (down 3, up 2) in DIR, their rows in ...'."""
     n = kept_speeds(keep)
     parts = [f"{name} {k}" for name, k in n.items() if k]
     if not parts:
