@@ -41,18 +41,32 @@ def _data_lines(path: Path) -> list[str]:
     return path.read_text().splitlines()[1:] if path.exists() else []
 
 
+def _sweep_with_rows(args: list[str], rows: int, timeout: float) -> subprocess.Popen:
+    """The sweep command started in a session of its own, returned once its CSV holds `rows`
+    data rows (failing if it ends first or takes longer than `timeout` s)."""
+    proc = subprocess.Popen(args, env=_env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    csv_path = Path(args[args.index("--out") + 1]) / CSV_NAME
+    deadline = time.monotonic() + timeout
+    try:
+        while len(_data_lines(csv_path)) < rows:
+            assert proc.poll() is None, f"the sweep ended before it could be interrupted: {proc.stderr.read()!r}"
+            assert time.monotonic() < deadline, f"the sweep wrote no {rows} row(s) within {timeout:g} s"
+            time.sleep(0.01)
+    except BaseException:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait(timeout=30)
+        raise
+    return proc
+
+
 def test_sweep_resumes_after_kill_without_losing_or_duplicating_rows(tmp_path, vehicle_fmu):
     out = tmp_path / "sweep"
     args = _cli("sweep", "--from", "200", "--to", "300", "--step", "10", "--duration", "20", "--out", str(out),
                 "--workers", "1", "--no-progress")
-    proc = subprocess.Popen(args, env=_env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True)
+    proc = _sweep_with_rows(args, 3, 60)
     csv_path = out / CSV_NAME
-    deadline = time.monotonic() + 60
     try:
-        while len(_data_lines(csv_path)) < 3:
-            assert proc.poll() is None, f"the sweep ended before it could be interrupted: {proc.stderr.read()!r}"
-            assert time.monotonic() < deadline, "the sweep wrote no rows within 60 s"
-            time.sleep(0.01)
         os.killpg(proc.pid, signal.SIGKILL)           # the sweep and its worker: a hard interruption
     finally:
         proc.wait(timeout=30)
@@ -113,15 +127,9 @@ def test_signal_to_the_main_process_ends_the_sweep_and_its_workers(tmp_path, veh
     out = tmp_path / "sweep"
     args = _cli("sweep", "--from", "160", "--to", "300", "--step", "20", "--duration", "20", "--out", str(out),
                 "--workers", "2", "--no-progress")
-    proc = subprocess.Popen(args, env=_env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                            start_new_session=True)
+    proc = _sweep_with_rows(args, 1, 90)
     csv_path = out / CSV_NAME
-    deadline = time.monotonic() + 90
     try:
-        while len(_data_lines(csv_path)) < 1:
-            assert proc.poll() is None, f"the sweep ended before it could be interrupted: {proc.stderr.read()!r}"
-            assert time.monotonic() < deadline, "the sweep wrote no row within 90 s"
-            time.sleep(0.01)
         workers = _children(proc.pid)
         t0 = time.monotonic()
         for k, sig in enumerate(signals):

@@ -67,13 +67,14 @@ Q = [f"q[{i}]" for i in range(1, 24)]
 QD = [f"qd[{i}]" for i in range(1, 24)]
 
 
-def best_of(fn: Callable[[], object], repeat: int) -> float:
-    """Smallest wall time (s) of `repeat` calls: the figure least disturbed by other load."""
+def best_of(fn: Callable[[], object], repeat: int, clock: Callable[[], float] = time.perf_counter) -> float:
+    """Smallest time (s, wall by default, or of `clock`) of `repeat` calls: the figure least
+    disturbed by other load."""
     best = float("inf")
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = clock()
         fn()
-        best = min(best, time.perf_counter() - t0)
+        best = min(best, clock() - t0)
     return best
 
 
@@ -580,12 +581,7 @@ def libcosim_ssp(repeat: int, sizes=(1, 4)) -> dict:
 # ----------------------------------------------------------------------- 7. the master's loops ----
 def cpu_of(fn: Callable[[], object], repeat: int) -> float:
     """Smallest CPU time (s, every thread of the process) of `repeat` calls."""
-    best = float("inf")
-    for _ in range(repeat):
-        t0 = time.process_time()
-        fn()
-        best = min(best, time.process_time() - t0)
-    return best
+    return best_of(fn, repeat, time.process_time)
 
 
 #: the compiled loop's targets at H = 1 ms: CPU ms per simulated second for 1 and 16 vehicles

@@ -23,19 +23,29 @@ from typing import Mapping
 from lxml import etree
 
 
+def _model_description(path: Path | str):
+    """The root element of the model description of the FMU (or the file itself) at `path`."""
+    path = Path(path)
+    if path.suffix == ".fmu":
+        return etree.fromstring(zipfile.ZipFile(path).read("modelDescription.xml"))
+    return etree.parse(str(path)).getroot()
+
+
+def _experiment(root) -> tuple[float, float]:
+    """The default experiment's step size and stop time (s), 1e-3 and 1.0 where it gives none."""
+    de = root.find("DefaultExperiment")
+    step = float(de.get("stepSize")) if de is not None and de.get("stepSize") else 1e-3
+    stop = float(de.get("stopTime")) if de is not None and de.get("stopTime") else 1.0
+    return step, stop
+
+
 def plan_text(path: Path | str, start: Mapping[str, float] | None = None,
               inputs: Mapping[str, tuple[float, float]] | None = None) -> str:
     """The plan of the FMU (or model description) at `path`; `start` gives Real start values by
     name, `inputs` Real inputs by name as (a, b): a + b t."""
-    path = Path(path)
-    if path.suffix == ".fmu":
-        root = etree.fromstring(zipfile.ZipFile(path).read("modelDescription.xml"))
-    else:
-        root = etree.parse(str(path)).getroot()
+    root = _model_description(path)
     cs = root.find("CoSimulation")
-    de = root.find("DefaultExperiment")
-    step = float(de.get("stepSize")) if de is not None and de.get("stepSize") else 1e-3
-    stop = float(de.get("stopTime")) if de is not None and de.get("stopTime") else 1.0
+    step, stop = _experiment(root)
     lines = [f"guid {root.get('guid')}", f"identifier {cs.get('modelIdentifier')}",
              f"memory_functions {0 if cs.get('canNotUseMemoryManagementFunctions') == 'true' else 1}",
              f"step {step!r}", f"stop {stop!r}"]
@@ -59,13 +69,8 @@ def plan3_text(path: Path | str, start: Mapping[str, float] | None = None,
     ``start <vr> <n> <x1> .. <xn>`` line per variable given in `start` (FMI 2.0 scalar names:
     ``q_start[3]`` is element 3 of the array q_start, the other elements keep their start
     values) and an ``input <vr> <a> <b>`` line per Real input in `inputs` (a + b t)."""
-    path = Path(path)
-    if path.suffix == ".fmu":
-        root = etree.fromstring(zipfile.ZipFile(path).read("modelDescription.xml"))
-    else:
-        root = etree.parse(str(path)).getroot()
-    de = root.find("DefaultExperiment")
-    step = float(de.get("stepSize")) if de is not None and de.get("stepSize") else 1e-3
+    root = _model_description(path)
+    step, _ = _experiment(root)
     lines = [f"token {root.get('instantiationToken')}", f"step {step!r}"]
     arrays = {}
     for v in root.find("ModelVariables"):
