@@ -201,15 +201,6 @@ fmu_status fmu_set_values(fmu_instance *in, const char *fn, const fmu_vr vr[], s
     /* validate everything first, so that a refused call changes nothing */
     int tunable_changed = 0, inputs = 0;
     for (size_t k = 0; k < nvr; k++) {
-        /* the usual call, every step: inputs of this type with no range, so only finiteness is
-         * left to check (set_refusal's verdict on them, in fewer tests) */
-        if (vr[k] < N_VARS) {
-            const fmu_var *v = &FMU_VARS[vr[k]];
-            if (v->type == t && v->causality == FMU_INPUT && !v->has_min && !v->has_max && isfinite(values[k])) {
-                inputs = 1;
-                continue;
-            }
-        }
         const char *why = set_refusal(in, vr[k], t, values[k]);
         if (why) {
             if (!fmu_known_vr(vr[k])) return fmu_fail(in, "%s: value reference %u: %s", fn, (unsigned)vr[k], why);

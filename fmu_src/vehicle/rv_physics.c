@@ -352,31 +352,12 @@ void rv_rail_lat_start(const rv_model *m, const rv_params *p, const double q[N],
 void rv_wheel_safety(const rv_model *m, const rv_params *p, const double q[N], const double qd[N],
                      const rv_rail rail[RV_NW], const rv_rail_lat lat[RV_NW], double P[RV_NW][2], double Ph[RV_NW][2])
 {
-    /* wheel_loads and flange_forces term for term (so the same to the bit), with the parameters
-     * in locals: P and Ph may alias p and m as far as C knows, and this runs after every step */
     double lever[2];
     lever_weights(p->b, p->e, lever);
-    const double wa = lever[0], wb = lever[1];
-    const double k1 = p->k_1v, c1 = p->c_1v, Gs = m->G_s, half_Mw = 0.5 * p->M_w, d = p->d, k0 = m->k0;
-    const int rigid = p->k_r == 0.0;
     for (int j = 0; j < RV_NW; j++) {
-        const rv_rail *rl = &rail[j];
-        double s1, sd1, s2, sd2;
-        sparse_dot2(&m->Ap_vert[2 * j], q, qd, &s1, &sd1);
-        sparse_dot2(&m->Ap_vert[2 * j + 1], q, qd, &s2, &sd2);
-        const double R1 = k1 * (s1 - rl->z) + c1 * (sd1 - rl->vz);         /* eq. (16) */
-        const double R2 = k1 * (s2 - rl->z) + c1 * (sd2 - rl->vz);
-        const double inertia = half_Mw * rl->az;
-        P[j][0] = Gs + wa * R1 + wb * R2 - inertia;
-        P[j][1] = Gs + wb * R1 + wa * R2 - inertia;
-        const double u = q[2 * j] - rl->y;
-        if (rigid) {                                                        /* eq. (9) */
-            Ph[j][0] = u > d ? k0 * (u - d) : 0.0;
-            Ph[j][1] = u < -d ? -k0 * (u + d) : 0.0;
-        } else {
-            double w[2];
-            flange_forces(m, p, lat ? &lat[j] : NULL, 0.0, u, Ph[j], w);
-        }
+        double w[2];
+        wheel_loads(m, p, j, q, qd, &rail[j], lever, P[j]);
+        flange_forces(m, p, lat ? &lat[j] : NULL, 0.0, q[2 * j] - rail[j].y, Ph[j], w);
     }
 }
 
