@@ -25,10 +25,9 @@ import numpy as np
 
 from .analyses.classify import (DECAY_FRACTION, DECAY_R2, MAX_PERIOD, SECTION_SPREAD, TRANSIENT_FRACTION, VEHICLE_FLOOR,
                                 poincare_section)
-from .analyses.continuation import (KEPT_DIR, KEPT_SETTINGS, Kick, NonlinearCritical, branch_job, branch_pool,
-                                   branch_settings, in_worker, kept_settings, kept_speeds, nonlinear_critical,
-                                   worker_result)
-from .analyses.resume import SettingsMismatch, check_settings, remove_tmp_files
+from .analyses.continuation import (KEPT_DIR, Kick, NonlinearCritical, branch_job, branch_pool, branch_settings,
+                                   in_worker, kept_speeds, nonlinear_critical, open_keep_dir, worker_result)
+from .analyses.resume import SettingsMismatch
 from .analyses.linear import LinearCritical, ModeGrowth, damping_curve, linear_critical_speed, mode_growth, track_mode
 from .analyses.metrics import EN_BAND_HZ, EN_STEP_M, EN_WINDOW_M, HUNTING_FRACTION, HUNTING_TAIL
 from .analyses.sweep import make_cases, sweep
@@ -421,24 +420,21 @@ def _retire_stale_sweep(d: Path, fmu: Path, duration: float, set_names: Sequence
     d.rename(prev)
 
 
-def _kept_continuations(d: Path, record: Mapping, force: bool) -> str:
+def _kept_continuations(d: Path, settings: Mapping, down_speeds: Sequence[float], up_speeds: Sequence[float],
+                        force: bool) -> str:
     """The folder where the report's continuations keep each speed as it finishes (BranchStore),
-    so that an interrupted report resumes them from their last kept state; `record` is what
-    KEPT_SETTINGS must say. Kept speeds of other settings are refused (EarlierResults), or with
-    `force` removed, so that a branch never continues from another run's state."""
-    d.mkdir(parents=True, exist_ok=True)
+    so that an interrupted report resumes them from their last kept state (open_keep_dir). Kept
+    speeds of other settings are refused (EarlierResults), or with `force` removed, so that a
+    branch never continues from another run's state."""
     try:
-        check_settings(d / KEPT_SETTINGS, record, "continuation speeds")
+        return open_keep_dir(d, settings, down_speeds, up_speeds)
     except SettingsMismatch as exc:
         if not force:
             raise EarlierResults(f"out: {d} holds the continuation speeds of an earlier report made with other "
                                  f"settings ({', '.join(exc.differences) or 'unreadable'}); they are kept unless "
                                  "forced (then removed), or use another output folder") from None
-        shutil.rmtree(d)
-        d.mkdir()
-        check_settings(d / KEPT_SETTINGS, record, "continuation speeds")
-    remove_tmp_files(d)
-    return str(d)
+    shutil.rmtree(d)
+    return open_keep_dir(d, settings, down_speeds, up_speeds)
 
 
 def make_report(out: Path | str, *, duration: float = 180.0, speeds_kmh: Sequence[float] = PAPER_SPEEDS,
@@ -508,8 +504,8 @@ def make_report(out: Path | str, *, duration: float = 180.0, speeds_kmh: Sequenc
     up_speeds = speed_grid(top, min(speeds), step_kmh)[::-1]
     check = dict(settings, dwell=2 * float(dwell), first_dwell=2 * float(dwell))
     # each branch keeps its speeds as they finish: an interrupted report resumes them
-    keep = _kept_continuations(out / KEPT_DIR, kept_settings(settings, down_speeds, up_speeds), force)
-    keep_check = _kept_continuations(out / f"{KEPT_DIR}_2x_dwell", kept_settings(check, down_speeds, []), force)
+    keep = _kept_continuations(out / KEPT_DIR, settings, down_speeds, up_speeds, force)
+    keep_check = _kept_continuations(out / f"{KEPT_DIR}_2x_dwell", check, down_speeds, [], force)
     taken_over = sum(kept_speeds(keep).values()) + sum(kept_speeds(keep_check).values())
     t0 = time.perf_counter()
     with branch_pool(2) as pool:          # its workers are ended at once on an interruption or an error

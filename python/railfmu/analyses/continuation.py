@@ -364,21 +364,29 @@ class BranchStore:
         tail = path.name[len(self.name) + 1:-len(".npz")]
         return int(tail) if tail.isdigit() else None
 
+    def _read(self, i: int) -> tuple[np.ndarray, tuple[float, bytes]] | None:
+        """Speed i as kept: its one-row array and (time s, serialized state); None when it is not
+        kept or its file is unreadable or not a row of row_dtype."""
+        try:
+            with np.load(self._path(i), allow_pickle=False) as z:
+                row, t, state = z["row"], float(z["time"][0]), z["state"].tobytes()
+        except (OSError, ValueError, KeyError):
+            return None
+        if row.dtype != np.dtype(row_dtype()) or len(row) != 1:
+            return None
+        return row, (t, state)
+
     def load(self, speeds_kmh: Sequence[float]) -> tuple[np.ndarray, list[tuple[float, bytes]]]:
         """The rows and end states of the longest run of kept speeds that begins `speeds_kmh`
         (km/h, in order); files beyond it (kept on another path of speeds) are removed, so that
         the speeds after it run again."""
         rows, states = [], []
         for i, s in enumerate(speeds_kmh):
-            try:
-                with np.load(self._path(i), allow_pickle=False) as z:
-                    row, t, state = z["row"], float(z["time"][0]), z["state"].tobytes()
-            except (OSError, ValueError, KeyError):        # not kept (or unreadable): runs again
+            kept = self._read(i)
+            if kept is None or float(kept[0]["speed_kmh"][0]) != float(s):      # runs again
                 break
-            if row.dtype != np.dtype(row_dtype()) or len(row) != 1 or float(row["speed_kmh"][0]) != float(s):
-                break
-            rows.append(row)
-            states.append((t, state))
+            rows.append(kept[0])
+            states.append(kept[1])
         for path in self.folder.glob(f"{self.name}.*.npz"):
             i = self._index(path)
             if i is not None and i >= len(rows):
@@ -398,14 +406,10 @@ class BranchStore:
         (read only: nothing is removed, unlike load)."""
         rows = []
         for i in range(self.count()):
-            try:
-                with np.load(self._path(i), allow_pickle=False) as z:
-                    row = z["row"]
-            except (OSError, ValueError, KeyError):
+            kept = self._read(i)
+            if kept is None:
                 break
-            if row.dtype != np.dtype(row_dtype()):
-                break
-            rows.append(row)
+            rows.append(kept[0])
         return np.concatenate(rows) if rows else np.zeros(0, dtype=row_dtype())
 
     def count(self) -> int:
@@ -503,6 +507,19 @@ def kept_settings(settings: Mapping[str, Any], down_speeds: Sequence[float], up_
     return out
 
 
+def open_keep_dir(keep_dir: Path | str, settings: Mapping[str, Any], down_speeds: Sequence[float],
+                  up_speeds: Sequence[float]) -> str:
+    """Make `keep_dir` ready for branch_job: created if need be, its KEPT_SETTINGS checked against
+    these settings and speeds (written when there is none; SettingsMismatch naming what differs
+    otherwise) and the temporary files of a write cut short removed. Returns it as a string (for
+    another process)."""
+    Path(keep_dir).mkdir(parents=True, exist_ok=True)
+    check_settings(Path(keep_dir) / KEPT_SETTINGS, kept_settings(settings, down_speeds, up_speeds),
+                   "continuation speeds")
+    remove_tmp_files(keep_dir)
+    return str(keep_dir)
+
+
 def in_worker(fn: Callable, *args) -> tuple[Any, list, BaseException | None]:
     """fn(*args) as a pool worker runs it: (its result or None, the warnings it raised as
     (category, message) pairs, the exception it raised or None). The warnings are not shown in
@@ -590,13 +607,7 @@ def nonlinear_analysis(*, top_kmh: float = 300.0, bottom_kmh: float = 60.0, up_f
                                first_dwell=first_dwell, fmi_version=version)
     settings.update(top_kmh=float(top_kmh), bottom_kmh=float(bottom_kmh), up_from_kmh=float(up_from_kmh),
                     step_kmh=float(step_kmh))
-    keep = None
-    if keep_dir is not None:
-        Path(keep_dir).mkdir(parents=True, exist_ok=True)
-        check_settings(Path(keep_dir) / KEPT_SETTINGS, kept_settings(settings, down_speeds, up_speeds),
-                       "continuation speeds")
-        remove_tmp_files(keep_dir)
-        keep = str(keep_dir)
+    keep = open_keep_dir(keep_dir, settings, down_speeds, up_speeds) if keep_dir is not None else None
     jobs = (("down", down_speeds), ("up", up_speeds))
     if parallel:
         with branch_pool(2) as pool:
